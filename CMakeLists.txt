@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.22)
+project(contimo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CONTIMO_WERROR "Treat compiler warnings as errors" OFF)
+option(CONTIMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CONTIMO_TSAN "Build with ThreadSanitizer (service tests)" OFF)
+option(CONTIMO_BUILD_SERVICE "Build the DDS daemon and DDS clients (needs Fast DDS)" ON)
+option(CONTIMO_BUILD_TESTS "Build the tests" ON)
+option(CONTIMO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ContimoTargetOptions)
+
+# Where the shipped robot descriptions live when running from the build tree.
+set(CONTIMO_SOURCE_ROBOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/robots)
+set(CONTIMO_SOURCE_PROFILE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/profiles)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(solver)
+if(CONTIMO_BUILD_SERVICE)
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps 2.9 REQUIRED)
+  find_package(spdlog REQUIRED)
+  add_subdirectory(idl)
+  add_subdirectory(service)
+endif()
+add_subdirectory(clients)
+
+if(CONTIMO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY deploy/robots/ DESTINATION share/contimo/robots)
+install(DIRECTORY deploy/profiles/ DESTINATION share/contimo/profiles)

@@ -1,0 +1,29 @@
+#pragma once
+// Where `contimo` sends its requests: the in-process solver (--local) or the daemon.
+
+#include <memory>
+#include <string>
+
+#include "contimo/robot_description.hpp"
+#include "contimo/types.hpp"
+
+namespace contimo::cli {
+
+struct Timed {
+  Solution solution;
+  double solve_time_us = 0.0;  //!< measured where the solver ran
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual Timed ik(const std::string& robot, const IkRequest& request) = 0;
+  virtual Timed fk(const std::string& robot, const FkRequest& request) = 0;
+  //! The robot's description; throws std::runtime_error if unknown.
+  virtual RobotDescription describe(const std::string& robot) = 0;
+};
+
+//! In-process solver over the robots of `robot_dir`, plus `robot_file` if given (it wins on a name clash).
+std::unique_ptr<Backend> make_local_backend(const std::string& robot_dir, const std::string& robot_file);
+
+}  // namespace contimo::cli

@@ -1,0 +1,123 @@
+#include "format.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace contimo::cli {
+namespace {
+
+using nlohmann::json;
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json mat(const Mat3& m) { return json::array({vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}); }
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string row(const Vec3& v, const char* format, double scale = 1.0) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) out += (i ? "  " : "") + fmt(format, v(i) * scale);
+  return out;
+}
+
+}  // namespace
+
+std::string solution_json(const std::string& robot, const std::string& command, const Solution& s,
+                          double solve_time_us) {
+  json j;
+  j["robot"] = robot;
+  j["command"] = command;
+  j["status"] = to_string(s.status);
+  j["message"] = s.message;
+  const bool cdr = s.robot == RobotType::cdr;
+  j[cdr ? "position" : "pose"] = vec(s.pose);
+  j["actuation"] = vec(s.actuation);
+  j["bending_angle"] = vec(s.bending_angle);
+  if (cdr) {
+    j["bending_plane"] = vec(s.bending_plane);
+  } else {
+    j["curvature"] = vec(s.curvature);
+    j["passive_angles"] = s.passive_angles;
+  }
+  j["jacobian"] = mat(s.jacobian);
+  j["singularity"] = {{"inverse_condition_a", s.singularity.inverse_condition_a},
+                      {"min_b", s.singularity.min_b},
+                      {"det_a_sign", s.singularity.det_a_sign},
+                      {"det_b_sign", s.singularity.det_b_sign},
+                      {"near_singular", s.singularity.near_singular}};
+  if (s.limit.kind != LimitKind::none)
+    j["limit"] = {{"kind", to_string(s.limit.kind)}, {"chain", s.limit.chain + 1}, {"value", s.limit.value},
+                  {"lower", s.limit.lower},          {"upper", s.limit.upper}};
+  j["roots_per_chain"] = s.roots_per_chain;
+  j["seed_source"] = to_string(s.seed_source);
+  j["iterations"] = s.iterations;
+  j["residual"] = s.residual;
+  j["solve_time_us"] = solve_time_us;
+  return j.dump();
+}
+
+std::string solution_text(const std::string& robot, const std::string& command, const Solution& s,
+                          double solve_time_us) {
+  std::ostringstream o;
+  const bool cdr = s.robot == RobotType::cdr;
+  o << robot << " " << command << ": " << to_string(s.status);
+  if (s.singularity.near_singular && s.status == Status::ok) o << " (near a singularity)";
+  o << "\n";
+  if (!s.message.empty()) o << "  " << s.message << "\n";
+  if (s.status == Status::invalid_request) return o.str();
+  if (cdr) {
+    o << "  position        " << row(s.pose, "%10.6f") << "  m\n";
+    o << "  actuation q     " << row(s.actuation, "%10.6f") << "  m\n";
+    o << "  bending angle   " << row(s.bending_angle, "%10.4f", kDeg) << "  deg\n";
+    o << "  bending plane   " << row(s.bending_plane, "%10.4f", kDeg) << "  deg\n";
+  } else {
+    o << "  pose x y phi    " << fmt("%10.6f", s.pose.x()) << "  " << fmt("%10.6f", s.pose.y()) << "  m   "
+      << fmt("%.4f", s.pose.z() * kDeg) << " deg\n";
+    o << "  tendon dl       " << row(s.actuation, "%10.6f") << "  m\n";
+    o << "  curvature       " << row(s.curvature, "%10.4f") << "  1/m\n";
+    o << "  bending angle   " << row(s.bending_angle, "%10.4f", kDeg) << "  deg\n";
+    o << "  passive at M    " << row(Vec3(s.passive_angles[0], s.passive_angles[1], s.passive_angles[2]), "%10.4f", kDeg)
+      << "  deg\n";
+    o << "  passive at P    " << row(Vec3(s.passive_angles[3], s.passive_angles[4], s.passive_angles[5]), "%10.4f", kDeg)
+      << "  deg\n";
+  }
+  o << "  singularity     1/cond(A) " << fmt("%.4f", s.singularity.inverse_condition_a) << ", min|B| "
+    << fmt("%.4f", s.singularity.min_b) << "\n";
+  o << "  solver          roots per chain " << s.roots_per_chain[0] << " " << s.roots_per_chain[1] << " "
+    << s.roots_per_chain[2] << ", " << s.iterations << " iterations, residual " << fmt("%.2e", s.residual)
+    << " m, seed " << to_string(s.seed_source) << ", " << fmt("%.1f", solve_time_us) << " us\n";
+  return o.str();
+}
+
+std::string description_text(const RobotDescription& d) {
+  std::ostringstream o;
+  o << d.name << " (" << to_string(d.type) << "): " << d.title << "\n  file " << d.source << "\n";
+  if (d.type == RobotType::cdr) {
+    const CdrParams& p = d.cdr();
+    o << "  guideway inclination " << fmt("%.2f", p.inclination * kDeg) << " deg, azimuths "
+      << fmt("%.1f", p.azimuth[0] * kDeg) << " " << fmt("%.1f", p.azimuth[1] * kDeg) << " "
+      << fmt("%.1f", p.azimuth[2] * kDeg) << " deg\n";
+    o << "  slider travel q in [" << p.q_min << ", " << p.q_max << "] m\n";
+    o << "  joints L " << p.joint_length << " m, max bending " << fmt("%.2f", p.max_bending * kDeg)
+      << " deg; tube D " << p.tube_length << " m, diameter " << p.tube_diameter << " m\n";
+    o << "  platform attachment radius " << p.attach_radius[0] << " m\n";
+  } else {
+    const PlanarParams& p = d.planar();
+    o << "  base radius " << p.base_radius << " m; segment l_C " << p.segment_length << " m, tip l_CE "
+      << p.tip_extension << " m, link l_st " << p.link_length << " m, platform r_p " << p.platform_radius << " m\n";
+    o << "  bending within +-" << fmt("%.1f", p.max_bending * kDeg) << " deg, passive joints ["
+      << fmt("%.1f", p.passive_min * kDeg) << ", " << fmt("%.1f", p.passive_max * kDeg) << "] deg\n";
+    o << "  actuation " << (p.actuator.model == PlanarActuator::Model::linear ? "linear" : "regression")
+      << ", tendon displacement in [" << p.actuator.min << ", " << p.actuator.max << "] m\n";
+  }
+  o << "  singularity threshold " << d.solver.singularity_threshold << "\n";
+  return o.str();
+}
+
+}  // namespace contimo::cli

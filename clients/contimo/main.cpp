@@ -1,0 +1,158 @@
+// contimo: the command-line tool. Solves in-process with --local, or asks the contimod daemon.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "backend.hpp"
+#include "format.hpp"
+
+namespace {
+
+using namespace contimo;
+
+//! Parses "a,b,c" into three finite numbers; throws CLI::ValidationError naming the option.
+Vec3 parse_triple(const std::string& option, const std::string& text) {
+  std::stringstream in(text);
+  std::string item;
+  Vec3 v;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    if (n == 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
+    try {
+      std::size_t used = 0;
+      v(n) = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(option, "'" + item + "' is not a number (in '" + text + "')");
+    }
+    ++n;
+  }
+  if (n != 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
+  return v;
+}
+
+struct Options {
+  bool local = false, json = false;
+  std::string robot, robot_file, robot_dir;
+  std::string actuation, curvature, position, pose, seed;
+};
+
+void print(const Options& o, const std::string& command, const cli::Timed& r) {
+  if (o.json)
+    std::cout << cli::solution_json(o.robot, command, r.solution, r.solve_time_us) << std::endl;
+  else
+    std::cout << cli::solution_text(o.robot, command, r.solution, r.solve_time_us);
+}
+
+int run_demo(cli::Backend& backend) {
+  struct Case {
+    const char* robot;
+    Vec3 target;
+  };
+  // CDR: a point of seed 000's circle C1; planar: a point of seed 001's 50 mm circle at phi = 10 deg.
+  const Case cases[] = {{"cdr", Vec3(0.075, 0.0, -0.175)}, {"planar", Vec3(0.05, 0.0, 0.17453292519943295)}};
+  int failures = 0;
+  for (const Case& c : cases) {
+    std::cout << "== " << c.robot << ": inverse kinematics, then forward kinematics of its answer ==\n";
+    IkRequest ik;
+    ik.target = c.target;
+    const cli::Timed a = backend.ik(c.robot, ik);
+    std::cout << cli::solution_text(c.robot, "ik", a.solution, a.solve_time_us);
+    FkRequest fk;
+    fk.input = a.solution.actuation;
+    const cli::Timed b = backend.fk(c.robot, fk);
+    std::cout << cli::solution_text(c.robot, "fk", b.solution, b.solve_time_us);
+    const double err = (b.solution.pose - c.target).norm();
+    std::cout << "  round trip: FK(IK(target)) is " << err << " from the target\n\n";
+    failures += a.solution.status != Status::ok || b.solution.status != Status::ok || !(err < 1e-9);
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"contimo: kinematics of parallel continuum robots (SI units: m, rad).\n"
+               "Robots: 'cdr' (Continuum Delta Robot) and 'planar' (3-FbRR), or your own robot file."};
+  app.require_subcommand(1);
+  app.fallthrough();
+  Options o;
+  app.add_flag("--local", o.local, "Solve in this process instead of asking the contimod daemon");
+  app.add_flag("--json", o.json, "Print one JSON object instead of lines for people");
+  app.add_option("--robot", o.robot, "Robot name, e.g. cdr or planar");
+  app.add_option("--robot-file", o.robot_file, "A robot description file (JSON) to use (--local)");
+  app.add_option("--robot-dir", o.robot_dir, "Directory of robot files (--local; default: the shipped robots)");
+
+  auto* fk = app.add_subcommand("fk", "Forward kinematics: actuation -> pose");
+  fk->add_option("--actuation", o.actuation, "a,b,c: CDR slider positions q [m]; planar tendon displacements [m]");
+  fk->add_option("--curvature", o.curvature, "k1,k2,k3: planar segment curvatures [1/m]");
+  fk->add_option("--seed", o.seed, "x,y,z (CDR, m) or x,y,phi (planar, m and rad): seed pose for the assembly mode");
+  auto* ik = app.add_subcommand("ik", "Inverse kinematics: pose -> actuation");
+  ik->add_option("--position", o.position, "x,y,z: CDR platform position [m]");
+  ik->add_option("--pose", o.pose, "x,y,phi: planar platform pose [m, m, rad]");
+  ik->add_option("--seed", o.seed, "a,b,c: seed actuation [m]; among several roots the nearest one is returned");
+  auto* describe = app.add_subcommand("describe", "Print the robot's parameters (SI units)");
+  auto* demo = app.add_subcommand("demo", "Solve IK and FK for both shipped robots and print the results");
+  for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  std::unique_ptr<cli::Backend> backend;
+  try {
+    if (!o.local) {
+      std::cerr << "contimo: the daemon client is not available in this build; run with --local\n";
+      return 2;
+    }
+    backend = cli::make_local_backend(o.robot_dir, o.robot_file);
+  } catch (const std::exception& e) {
+    std::cerr << "contimo: " << e.what() << "\n";
+    return 3;
+  }
+
+  try {
+    if (demo->parsed()) return run_demo(*backend);
+    if (o.robot.empty() && o.robot_file.empty()) throw CLI::RequiredError("--robot");
+    if (describe->parsed()) {
+      const RobotDescription d = backend->describe(o.robot);
+      if (o.robot.empty()) o.robot = d.name;
+      std::cout << (o.json ? describe_json(d, -1) + "\n" : cli::description_text(d));
+      return 0;
+    }
+    if (o.robot.empty()) o.robot = backend->describe(o.robot).name;
+    std::optional<Vec3> seed;
+    if (!o.seed.empty()) seed = parse_triple("--seed", o.seed);
+    cli::Timed r;
+    std::string command;
+    if (fk->parsed()) {
+      command = "fk";
+      if (o.actuation.empty() == o.curvature.empty())
+        throw CLI::ValidationError("fk", "give exactly one of --actuation and --curvature");
+      FkRequest req;
+      req.kind = o.curvature.empty() ? FkInput::actuation : FkInput::curvature;
+      req.input = o.curvature.empty() ? parse_triple("--actuation", o.actuation) : parse_triple("--curvature", o.curvature);
+      req.seed = seed;
+      r = backend->fk(o.robot, req);
+    } else {
+      command = "ik";
+      if (o.position.empty() == o.pose.empty())
+        throw CLI::ValidationError("ik", "give exactly one of --position (cdr) and --pose (planar)");
+      IkRequest req;
+      req.target = o.position.empty() ? parse_triple("--pose", o.pose) : parse_triple("--position", o.position);
+      req.seed = seed;
+      r = backend->ik(o.robot, req);
+    }
+    print(o, command, r);
+    return r.solution.status == Status::ok ? 0 : 1;
+  } catch (const CLI::Error& e) {
+    std::cerr << "contimo: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "contimo: " << e.what() << "\n";
+    return 3;
+  }
+}

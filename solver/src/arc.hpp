@@ -1,0 +1,47 @@
+#pragma once
+// Constant-curvature arc functions that stay exact and finite at zero bending.
+// Below the thresholds the closed forms lose digits to cancellation, so Taylor series take over.
+
+#include <cmath>
+
+namespace contimo::arc {
+
+//! sin(t) / t
+inline double sinc(double t) {
+  if (std::abs(t) < 1e-4) return 1.0 - t * t / 6.0;
+  return std::sin(t) / t;
+}
+
+//! d/dt [sin(t) / t]
+inline double dsinc(double t) {
+  if (std::abs(t) < 0.05) {
+    double t2 = t * t;
+    return t * (-1.0 / 3.0 + t2 * (1.0 / 30.0 + t2 * (-1.0 / 840.0 + t2 / 45360.0)));
+  }
+  return (t * std::cos(t) - std::sin(t)) / (t * t);
+}
+
+//! (1 - cos t) / t, written as 2 sin^2(t/2) / t to avoid cancellation.
+inline double versinc(double t) {
+  if (std::abs(t) < 1e-4) return t / 2.0 - t * t * t / 24.0;
+  double s = std::sin(0.5 * t);
+  return 2.0 * s * s / t;
+}
+
+//! d/dt [(1 - cos t) / t]
+inline double dversinc(double t) {
+  if (std::abs(t) < 0.05) {
+    double t2 = t * t;
+    return 0.5 + t2 * (-1.0 / 8.0 + t2 * (1.0 / 144.0 - t2 / 5760.0));
+  }
+  return (t * std::sin(t) - 2.0 * std::pow(std::sin(0.5 * t), 2)) / (t * t);
+}
+
+//! dsinc(t) / t, finite at t = 0 (-1/3).
+inline double dsinc_over_t(double t) {
+  double t2 = t * t;
+  if (std::abs(t) < 0.05) return -1.0 / 3.0 + t2 * (1.0 / 30.0 + t2 * (-1.0 / 840.0 + t2 / 45360.0));
+  return (t * std::cos(t) - std::sin(t)) / (t2 * t);
+}
+
+}  // namespace contimo::arc

@@ -1,0 +1,55 @@
+#pragma once
+// Constant-curvature kinematics of the Continuum Delta Robot (MODELS.md section 1). Internal header.
+
+#include <array>
+
+#include "contimo/robot_model.hpp"
+
+namespace contimo {
+
+class CdrModel final : public RobotModel {
+ public:
+  explicit CdrModel(RobotDescription description);
+
+  //! Horizontal reach rho(theta) and drop h(theta) of one translator, and their derivatives.
+  struct Reach {
+    double rho, h, drho, dh;
+  };
+  Reach reach(double theta) const;
+
+  //! One IK root of a chain: bending angle and slider position.
+  struct ChainRoot {
+    double theta, q;
+  };
+  static constexpr int kMaxRoots = 8;
+  //! All roots of chain i for platform attachment point c (theta in [0, pi]); returns their count.
+  int chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations = nullptr) const;
+
+ protected:
+  void do_ik(const IkRequest& request, Solution& out) const override;
+  void do_fk(const FkRequest& request, Solution& out) const override;
+  bool supports(FkInput kind) const override { return kind == FkInput::actuation; }
+
+ private:
+  struct Chain {
+    Vec3 u;       // unit guideway direction: S_i = q_i u_i
+    Vec3 attach;  // platform attachment offset: C_i = P + attach
+    double beta;  // guideway azimuth, the bending-plane fallback at theta = 0
+  };
+  // F(theta) of chain i: zero where the slider line meets the chain's reach curve.
+  double chain_residual(const Vec3& c, const Chain& ch, double theta, double* derivative) const;
+  // Bending vector w = theta e(delta) of a chain whose tip displacement is d, from the precomputed grid.
+  Eigen::Vector2d bending_vector_guess(const Vec3& d) const;
+  bool newton_fk(const std::array<Vec3, 3>& base, std::array<Eigen::Vector2d, 3>& w, int& iterations,
+                 double& residual) const;
+  // Fills A, B, J and the singularity measures from pose, actuation, bending angles and planes.
+  void finish(Solution& out) const;
+
+  static constexpr int kGrid = 256;  // samples of [0, pi] for bracketing IK roots
+  const CdrParams& p_;
+  std::array<Chain, 3> chains_;
+  double sin_alpha_;
+  std::array<double, kGrid + 1> grid_rho_{}, grid_h_{};
+};
+
+}  // namespace contimo

@@ -1,0 +1,311 @@
+#include "planar_model.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "arc.hpp"
+#include "singularity.hpp"
+
+namespace contimo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using Vec2 = Eigen::Vector2d;
+
+Eigen::Matrix2d rotation(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double signed_angle(const Vec2& from, const Vec2& to) { return std::atan2(cross(from, to), from.dot(to)); }
+double grid_theta(int k, int n) { return -kPi + 2.0 * kPi * k / n; }
+
+std::string pose_str(const Vec3& v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << v.x() << " m, " << v.y() << " m, " << v.z() << " rad)";
+  return s.str();
+}
+
+}  // namespace
+
+PlanarModel::PlanarModel(RobotDescription description)
+    : RobotModel(std::move(description)),
+      p_(this->description().planar()),
+      map_(p_.actuator, p_.segment_length) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    Chain& c = chains_[i];
+    c.base = p_.base_radius * Vec2(std::cos(p_.base_angle[i]), std::sin(p_.base_angle[i]));
+    c.rot = rotation(p_.chain_orientation[i]);
+    c.platform = p_.platform_radius * Vec2(std::cos(p_.platform_angle[i]), std::sin(p_.platform_angle[i]));
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k <= kGrid; ++k)
+      grid_m_[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = joint_m(i, grid_theta(k, kGrid));
+}
+
+Vec2 PlanarModel::joint_m(int i, double t, Vec2* dm) const {
+  const Chain& c = chains_[static_cast<std::size_t>(i)];
+  const double lc = p_.segment_length, le = p_.tip_extension, s = std::sin(t), co = std::cos(t);
+  if (dm) *dm = c.rot * Vec2(lc * arc::dversinc(t) + le * co, lc * arc::dsinc(t) - le * s);
+  return c.base + c.rot * Vec2(lc * arc::versinc(t) + le * s, lc * arc::sinc(t) + le * co);
+}
+
+Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
+  const Eigen::Matrix2d r = rotation(pose.z());
+  const Vec2& e = chains_[static_cast<std::size_t>(i)].platform;
+  if (dp) *dp = Vec2(-r(1, 0) * e.x() - r(0, 0) * e.y(), r(0, 0) * e.x() - r(1, 0) * e.y());
+  return pose.head<2>() + r * e;
+}
+
+int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations) const {
+  const double l2 = p_.link_length * p_.link_length;
+  const auto& grid = grid_m_[static_cast<std::size_t>(i)];
+  int n = 0;
+  double f_prev = (p - grid[0]).squaredNorm() - l2;
+  for (int k = 1; k <= kGrid && n < kMaxRoots; ++k) {
+    const double f = (p - grid[static_cast<std::size_t>(k)]).squaredNorm() - l2;
+    if (f_prev == 0.0 || (f_prev < 0.0) != (f < 0.0)) {
+      double lo = grid_theta(k - 1, kGrid), hi = grid_theta(k, kGrid), flo = f_prev;
+      double t = f_prev == 0.0 ? lo : lo - flo * (hi - lo) / (f - flo);
+      for (int it = 0; it < 60 && f_prev != 0.0; ++it) {
+        Vec2 dm;
+        if (iterations) ++*iterations;
+        const Vec2 m = joint_m(i, t, &dm);
+        const double ft = (p - m).squaredNorm() - l2;
+        if (ft == 0.0) break;
+        if ((ft < 0.0) == (flo < 0.0)) {
+          lo = t;
+          flo = ft;
+        } else {
+          hi = t;
+        }
+        double next = t - ft / (-2.0 * (p - m).dot(dm));
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - t) < 1e-15) {
+          t = next;
+          break;
+        }
+        t = next;
+      }
+      thetas[static_cast<std::size_t>(n++)] = t;
+    }
+    f_prev = f;
+  }
+  return n;
+}
+
+void PlanarModel::passive_angles(int i, double theta, const Vec3& pose, double& at_m, double& at_p) const {
+  const Chain& c = chains_[static_cast<std::size_t>(i)];
+  const Vec2 m = joint_m(i, theta), p = joint_p(i, pose);
+  const Vec2 tangent = c.rot * Vec2(std::sin(theta), std::cos(theta));
+  at_m = signed_angle(tangent, p - m);
+  const Vec2 to_centre = pose.head<2>() - p;
+  at_p = to_centre.squaredNorm() > 0.0 ? signed_angle(p - m, to_centre) : 0.0;
+}
+
+void PlanarModel::do_ik(const IkRequest& request, Solution& out) const {
+  out.pose = request.target;
+  out.seed_source = request.seed ? SeedSource::request : SeedSource::default_seed;
+  std::array<double, kMaxRoots> thetas;
+  Status status = Status::ok;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 p = joint_p(i, request.target);
+    const int n = chain_roots(i, p, thetas, &out.iterations);
+    out.roots_per_chain[static_cast<std::size_t>(i)] = n;
+    if (n == 0) {
+      out.status = Status::unreachable;
+      out.message = "pose " + pose_str(request.target) + " is outside the reach of chain " + std::to_string(i + 1) +
+                    ": no bending angle puts joint M at the link length from P";
+      return;
+    }
+    // Prefer roots inside every limit: nearest the seed, else the least bent. Otherwise the least violating.
+    int best = -1;
+    double best_score = 0.0;
+    bool best_feasible = false;
+    LimitInfo best_limit;
+    double best_dl = 0.0;
+    for (int r = 0; r < n; ++r) {
+      const double t = thetas[static_cast<std::size_t>(r)];
+      double dl = 0.0, at_m = 0.0, at_p = 0.0;
+      const bool has_dl = map_.displacement(t / p_.segment_length, dl);
+      passive_angles(i, t, request.target, at_m, at_p);
+      LimitInfo lim;
+      double excess = 0.0;
+      auto check = [&](LimitKind kind, double v, double lo, double hi) {
+        const double e = std::max({lo - v, v - hi, 0.0}) / (hi - lo);
+        if (e > 0.0 && lim.kind == LimitKind::none) lim = {kind, i, v, lo, hi};
+        excess += e;
+      };
+      check(LimitKind::bending, t, -p_.max_bending, p_.max_bending);
+      if (has_dl) check(LimitKind::actuation, dl, p_.actuator.min, p_.actuator.max);
+      else { excess += 1.0; if (lim.kind == LimitKind::none) lim = {LimitKind::actuation, i, 0.0, p_.actuator.min, p_.actuator.max}; }
+      check(LimitKind::passive_joint, at_m, p_.passive_min, p_.passive_max);
+      check(LimitKind::passive_joint, at_p, p_.passive_min, p_.passive_max);
+      const bool feasible = excess == 0.0;
+      const double score = feasible ? (request.seed ? std::abs(dl - (*request.seed)(i)) : std::abs(t)) : excess;
+      if (best < 0 || (feasible && !best_feasible) || (feasible == best_feasible && score < best_score)) {
+        best = r;
+        best_score = score;
+        best_feasible = feasible;
+        best_limit = lim;
+        best_dl = dl;
+      }
+    }
+    const double t = thetas[static_cast<std::size_t>(best)];
+    out.bending_angle(i) = t;
+    out.curvature(i) = t / p_.segment_length;
+    out.actuation(i) = best_dl;
+    if (!best_feasible && status == Status::ok) {
+      status = Status::limit_violation;
+      out.limit = best_limit;
+    }
+  }
+  out.status = status;
+  finish(out);
+  if (status == Status::limit_violation) {
+    const LimitInfo& l = out.limit;
+    std::ostringstream s;
+    s << "pose " << pose_str(request.target) << " needs " << to_string(l.kind) << " of chain " << l.chain + 1 << " = "
+      << l.value << (l.kind == LimitKind::actuation ? " m" : " rad") << ", outside [" << l.lower << ", " << l.upper
+      << "]";
+    out.message = s.str();
+  }
+}
+
+bool PlanarModel::newton_fk(const std::array<Vec2, 3>& m, Vec3& x, int& iterations, double& residual) const {
+  const double l = p_.link_length, tol = description().solver.tolerance;
+  // Residuals g_i = (|P_i - M_i|^2 - l^2) / (2 l): metres, equal to the distance error near the solution.
+  auto eval = [&](const Vec3& pose, Vec3& g, Mat3* jac) {
+    for (int i = 0; i < 3; ++i) {
+      Vec2 dp;
+      const Vec2 d = joint_p(i, pose, &dp) - m[static_cast<std::size_t>(i)];
+      g(i) = (d.squaredNorm() - l * l) / (2.0 * l);
+      if (jac) jac->row(i) << d.x() / l, d.y() / l, d.dot(dp) / l;
+    }
+  };
+  Vec3 g;
+  Mat3 jac;
+  eval(x, g, &jac);
+  double gn = g.lpNorm<Eigen::Infinity>();
+  const int max_it = description().solver.max_iterations;
+  for (iterations = 0; iterations < max_it && gn > tol; ++iterations) {
+    Vec3 step = jac.partialPivLu().solve(-g);
+    if (!step.allFinite()) break;
+    // Bound the step (5 cm, 0.5 rad) so a poor seed cannot jump to a far assembly mode.
+    const double scale = std::max({step.head<2>().norm() / 0.05, std::abs(step.z()) / 0.5, 1.0});
+    step /= scale;
+    double s = 1.0;
+    Vec3 trial = x;
+    for (int ls = 0; ls < 20; ++ls, s *= 0.5) {
+      trial = x + s * step;
+      eval(trial, g, nullptr);
+      if (g.lpNorm<Eigen::Infinity>() < (1.0 - 1e-4 * s) * gn) break;
+    }
+    x = trial;
+    eval(x, g, &jac);
+    const double gn_new = g.lpNorm<Eigen::Infinity>();
+    if (!(gn_new < gn) && gn_new > tol) {
+      gn = gn_new;
+      ++iterations;
+      break;
+    }
+    gn = gn_new;
+  }
+  residual = gn;
+  return gn <= tol;
+}
+
+void PlanarModel::do_fk(const FkRequest& request, Solution& out) const {
+  out.seed_source = request.seed ? SeedSource::request : SeedSource::default_seed;
+  out.roots_per_chain = {1, 1, 1};
+  bool have_dl = true;
+  for (int i = 0; i < 3; ++i) {
+    if (request.kind == FkInput::curvature) {
+      out.curvature(i) = request.input(i);
+      double dl = 0.0;
+      have_dl = map_.displacement(request.input(i), dl) && have_dl;
+      out.actuation(i) = dl;
+    } else {
+      out.actuation(i) = request.input(i);
+      out.curvature(i) = map_.kappa(request.input(i));
+    }
+  }
+  out.bending_angle = out.curvature * p_.segment_length;
+  std::array<Vec2, 3> m;
+  for (int i = 0; i < 3; ++i) m[static_cast<std::size_t>(i)] = joint_m(i, out.bending_angle(i));
+  Vec3 pose = request.seed ? *request.seed : Vec3::Zero();
+  int iterations = 0;
+  double residual = 0.0;
+  const bool converged = newton_fk(m, pose, iterations, residual);
+  out.pose = pose;
+  out.iterations = iterations;
+  out.residual = residual;
+  finish(out);
+  if (!converged) {
+    out.status = Status::not_converged;
+    std::ostringstream s;
+    s << "forward kinematics did not converge after " << iterations << " iterations (residual " << residual
+      << " m); the curvatures may admit no assembly, or give a seed pose near the expected one";
+    out.message = s.str();
+    return;
+  }
+  out.status = Status::ok;
+  for (int i = 0; i < 3 && out.limit.kind == LimitKind::none; ++i) {
+    const double t = out.bending_angle(i), dl = out.actuation(i);
+    if (!have_dl || dl < p_.actuator.min || dl > p_.actuator.max)
+      out.limit = {LimitKind::actuation, i, dl, p_.actuator.min, p_.actuator.max};
+    else if (std::abs(t) > p_.max_bending)
+      out.limit = {LimitKind::bending, i, t, -p_.max_bending, p_.max_bending};
+    else
+      for (int j : {i, i + 3})
+        if (out.passive_angles[static_cast<std::size_t>(j)] < p_.passive_min ||
+            out.passive_angles[static_cast<std::size_t>(j)] > p_.passive_max) {
+          out.limit = {LimitKind::passive_joint, i, out.passive_angles[static_cast<std::size_t>(j)], p_.passive_min,
+                       p_.passive_max};
+          break;
+        }
+  }
+  if (out.limit.kind != LimitKind::none) {
+    out.status = Status::limit_violation;
+    std::ostringstream s;
+    s << to_string(out.limit.kind) << " of chain " << out.limit.chain + 1 << " = " << out.limit.value
+      << (out.limit.kind == LimitKind::actuation ? " m" : " rad") << " is outside [" << out.limit.lower << ", "
+      << out.limit.upper << "]";
+    out.message = s.str();
+  }
+}
+
+void PlanarModel::finish(Solution& out) const {
+  const double l = p_.link_length;
+  // Normalised A: unit link direction for (x, y), and the phi column divided by r_p (a lever arm).
+  const double lever = p_.platform_radius > 0.0 ? p_.platform_radius : l;
+  Mat3 a, a_norm, b = Mat3::Zero();
+  Vec3 b_norm, dkappa;
+  double residual = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double t = out.bending_angle(i);
+    Vec2 dm, dp;
+    const Vec2 m = joint_m(i, t, &dm), p = joint_p(i, out.pose, &dp);
+    const Vec2 d = p - m;
+    residual = std::max(residual, std::abs(d.norm() - l));
+    a.row(i) << 2.0 * d.x(), 2.0 * d.y(), 2.0 * d.dot(dp);
+    const Vec2 n = d / d.norm();
+    a_norm.row(i) << n.x(), n.y(), n.dot(dp) / lever;
+    b(i, i) = -2.0 * d.dot(dm) * p_.segment_length;  // dh/dkappa = dh/dtheta * l_C
+    b_norm(i) = -n.dot(dm) / dm.norm();
+    dkappa(i) = map_.dkappa(out.actuation(i));
+    passive_angles(i, t, out.pose, out.passive_angles[static_cast<std::size_t>(i)],
+                   out.passive_angles[static_cast<std::size_t>(i + 3)]);
+  }
+  out.a = a;
+  out.b = b;
+  out.singularity = measure_singularity(a_norm, b_norm, description().solver.singularity_threshold);
+  out.jacobian = jacobian_from_constraints(a, b, out.singularity.inverse_condition_a) * dkappa.asDiagonal();
+  out.residual = residual;
+}
+
+}  // namespace contimo

@@ -1,0 +1,51 @@
+#pragma once
+// Constant-curvature kinematics of the planar 3-FbRR robot (MODELS.md section 3). Internal header.
+
+#include <array>
+
+#include "actuator_map.hpp"
+#include "contimo/robot_model.hpp"
+
+namespace contimo {
+
+class PlanarModel final : public RobotModel {
+ public:
+  using Vec2 = Eigen::Vector2d;
+  explicit PlanarModel(RobotDescription description);
+
+  //! Joint M_i at bending angle theta (seed eq. 4), and dM_i/dtheta when asked.
+  Vec2 joint_m(int i, double theta, Vec2* dm_dtheta = nullptr) const;
+  //! Platform joint P_i at pose (x, y, phi), and dP_i/dphi when asked.
+  Vec2 joint_p(int i, const Vec3& pose, Vec2* dp_dphi = nullptr) const;
+
+  static constexpr int kMaxRoots = 8;
+  //! All bending angles in [-pi, pi] that put M_i at link length from p; returns their count.
+  int chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations = nullptr) const;
+
+  const ActuatorMap& actuator() const { return map_; }
+
+ protected:
+  void do_ik(const IkRequest& request, Solution& out) const override;
+  void do_fk(const FkRequest& request, Solution& out) const override;
+  bool supports(FkInput) const override { return true; }
+
+ private:
+  struct Chain {
+    Vec2 base;        // B_i
+    Eigen::Matrix2d rot;  // R(psi_i)
+    Vec2 platform;    // (E)P_i
+  };
+  bool newton_fk(const std::array<Vec2, 3>& m, Vec3& pose, int& iterations, double& residual) const;
+  // Passive angles at M_i and P_i for bending angle theta and pose.
+  void passive_angles(int i, double theta, const Vec3& pose, double& at_m, double& at_p) const;
+  // Fills passive angles, A, B, J, singularity and residual from pose and bending angles.
+  void finish(Solution& out) const;
+
+  static constexpr int kGrid = 256;  // samples of [-pi, pi] for bracketing IK roots
+  const PlanarParams& p_;
+  ActuatorMap map_;
+  std::array<Chain, 3> chains_;
+  std::array<std::array<Vec2, kGrid + 1>, 3> grid_m_;
+};
+
+}  // namespace contimo

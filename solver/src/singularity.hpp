@@ -1,0 +1,31 @@
+#pragma once
+// Dimensionless singularity measures shared by both robot families.
+
+#include <Eigen/Eigenvalues>
+
+#include "contimo/types.hpp"
+
+namespace contimo {
+
+//! `a_norm` and `b_norm` are the constraint matrices with rows scaled to unit size by the caller.
+inline Singularity measure_singularity(const Mat3& a_norm, const Vec3& b_norm, double threshold) {
+  Singularity s;
+  Eigen::SelfAdjointEigenSolver<Mat3> eig;
+  eig.computeDirect(a_norm.transpose() * a_norm, Eigen::EigenvaluesOnly);
+  double lmin = std::max(eig.eigenvalues()(0), 0.0), lmax = eig.eigenvalues()(2);
+  s.inverse_condition_a = lmax > 0.0 ? std::sqrt(lmin / lmax) : 0.0;
+  s.min_b = b_norm.cwiseAbs().minCoeff();
+  double da = a_norm.determinant(), db = b_norm.prod();
+  s.det_a_sign = (da > 0) - (da < 0);
+  s.det_b_sign = (db > 0) - (db < 0);
+  s.near_singular = s.inverse_condition_a < threshold || s.min_b < threshold;
+  return s;
+}
+
+//! J = -A^-1 B, or zero where A is numerically singular (J is unbounded there; never NaN).
+inline Mat3 jacobian_from_constraints(const Mat3& a, const Mat3& b, double inverse_condition_a) {
+  if (!(inverse_condition_a > 1e-12)) return Mat3::Zero();
+  return -(a.inverse() * b);
+}
+
+}  // namespace contimo
