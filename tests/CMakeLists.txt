@@ -1,1 +1,8 @@
-
+include(GoogleTest)
+add_subdirectory(solver)
+if(CONTIMO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(CONTIMO_BUILD_SERVICE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt)
+  add_subdirectory(service)
+endif()

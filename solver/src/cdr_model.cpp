@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "arc.hpp"
+#include "root_scan.hpp"
 #include "singularity.hpp"
 
 namespace contimo {
@@ -62,43 +63,18 @@ double CdrModel::chain_residual(const Vec3& c, const Chain& ch, double theta, do
 int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations) const {
   const Chain& ch = chains_[static_cast<std::size_t>(i)];
   const Eigen::Vector2d uxy = ch.u.head<2>();
-  // Bracket sign changes on the precomputed grid (arithmetic only), then refine each with safeguarded Newton.
+  // Grid values are arithmetic only (rho and h precomputed); the refinement evaluates the trigonometry.
   auto grid_f = [&](int k) {
     const double q = (c.z() + grid_h_[static_cast<std::size_t>(k)]) / sin_alpha_;
     const double rho = grid_rho_[static_cast<std::size_t>(k)];
     return (c.head<2>() - q * uxy).squaredNorm() - rho * rho;
   };
-  int n = 0;
-  double f_prev = grid_f(0);
-  for (int k = 1; k <= kGrid && n < kMaxRoots; ++k) {
-    const double f = grid_f(k);
-    if (f_prev == 0.0 || (f_prev < 0.0) != (f < 0.0)) {
-      double lo = kPi * (k - 1) / kGrid, hi = kPi * k / kGrid;
-      double flo = f_prev;
-      double t = f_prev == 0.0 ? lo : lo - flo * (hi - lo) / (f - flo);
-      for (int it = 0; it < 60 && f_prev != 0.0; ++it) {
-        double df = 0.0;
-        if (iterations) ++*iterations;
-        const double ft = chain_residual(c, ch, t, &df);
-        if (ft == 0.0) break;
-        if ((ft < 0.0) == (flo < 0.0)) {
-          lo = t;
-          flo = ft;
-        } else {
-          hi = t;
-        }
-        double next = t - ft / df;
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
-        if (std::abs(next - t) < 1e-15) {
-          t = next;
-          break;
-        }
-        t = next;
-      }
-      Reach r = reach(t);
-      roots[static_cast<std::size_t>(n++)] = {t, (c.z() + r.h) / sin_alpha_};
-    }
-    f_prev = f;
+  auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
+  std::array<double, kMaxRoots> thetas;
+  const int n = scan_roots(0.0, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
+  for (int r = 0; r < n; ++r) {
+    const double t = thetas[static_cast<std::size_t>(r)];
+    roots[static_cast<std::size_t>(r)] = {t, (c.z() + reach(t).h) / sin_alpha_};
   }
   return n;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "arc.hpp"
+#include "root_scan.hpp"
 #include "singularity.hpp"
 
 namespace contimo {
@@ -64,38 +65,14 @@ Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
 int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations) const {
   const double l2 = p_.link_length * p_.link_length;
   const auto& grid = grid_m_[static_cast<std::size_t>(i)];
-  int n = 0;
-  double f_prev = (p - grid[0]).squaredNorm() - l2;
-  for (int k = 1; k <= kGrid && n < kMaxRoots; ++k) {
-    const double f = (p - grid[static_cast<std::size_t>(k)]).squaredNorm() - l2;
-    if (f_prev == 0.0 || (f_prev < 0.0) != (f < 0.0)) {
-      double lo = grid_theta(k - 1, kGrid), hi = grid_theta(k, kGrid), flo = f_prev;
-      double t = f_prev == 0.0 ? lo : lo - flo * (hi - lo) / (f - flo);
-      for (int it = 0; it < 60 && f_prev != 0.0; ++it) {
-        Vec2 dm;
-        if (iterations) ++*iterations;
-        const Vec2 m = joint_m(i, t, &dm);
-        const double ft = (p - m).squaredNorm() - l2;
-        if (ft == 0.0) break;
-        if ((ft < 0.0) == (flo < 0.0)) {
-          lo = t;
-          flo = ft;
-        } else {
-          hi = t;
-        }
-        double next = t - ft / (-2.0 * (p - m).dot(dm));
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (std::abs(next - t) < 1e-15) {
-          t = next;
-          break;
-        }
-        t = next;
-      }
-      thetas[static_cast<std::size_t>(n++)] = t;
-    }
-    f_prev = f;
-  }
-  return n;
+  auto grid_f = [&](int k) { return (p - grid[static_cast<std::size_t>(k)]).squaredNorm() - l2; };
+  auto f = [&](double t, double* df) {
+    Vec2 dm;
+    const Vec2 m = joint_m(i, t, &dm);
+    *df = -2.0 * (p - m).dot(dm);
+    return (p - m).squaredNorm() - l2;
+  };
+  return scan_roots(-kPi, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
 }
 
 void PlanarModel::passive_angles(int i, double theta, const Vec3& pose, double& at_m, double& at_p) const {
