@@ -60,7 +60,8 @@ double CdrModel::chain_residual(const Vec3& c, const Chain& ch, double theta, do
   return d.squaredNorm() - r.rho * r.rho;
 }
 
-int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations) const {
+int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations,
+                          const double* q_seed) const {
   const Chain& ch = chains_[static_cast<std::size_t>(i)];
   const Eigen::Vector2d uxy = ch.u.head<2>();
   // Grid values are arithmetic only (rho and h precomputed); the refinement evaluates the trigonometry.
@@ -71,7 +72,16 @@ int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>
   };
   auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
   std::array<double, kMaxRoots> thetas;
-  const int n = scan_roots(0.0, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
+  int n = 0;
+  if (q_seed) {
+    // The seed's bending angle from its slider height: h(theta) = q sin(alpha) - c_z, h decreasing on [0, pi].
+    const double h_seed = *q_seed * sin_alpha_ - c.z();
+    int k = 0;
+    while (k < kGrid && grid_h_[static_cast<std::size_t>(k + 1)] > h_seed) ++k;
+    n = scan_roots_near(0.0, kPi, kGrid, grid_f, f, kPi * (k + 0.5) / kGrid, thetas.data(), iterations);
+  } else {
+    n = scan_roots(0.0, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
+  }
   for (int r = 0; r < n; ++r) {
     const double t = thetas[static_cast<std::size_t>(r)];
     roots[static_cast<std::size_t>(r)] = {t, (c.z() + reach(t).h) / sin_alpha_};
@@ -88,30 +98,37 @@ void CdrModel::do_ik(const IkRequest& request, Solution& out) const {
   for (int i = 0; i < 3; ++i) {
     const Chain& ch = chains_[static_cast<std::size_t>(i)];
     const Vec3 c = request.target + ch.attach;
-    const int n = chain_roots(i, c, roots, &out.iterations);
+    // Warm: only the roots next to the seed; if none of them is feasible, every root is looked at.
+    int n = 0, best = -1;
+    bool best_feasible = false;
+    for (const bool local : {true, false}) {
+      if (local && !request.seed) continue;
+      const double q_seed = request.seed ? (*request.seed)(i) : 0.0;
+      n = chain_roots(i, c, roots, &out.iterations, local ? &q_seed : nullptr);
+      best = -1;
+      best_feasible = false;
+      double best_score = 0.0;
+      // Prefer feasible roots: nearest the seed, else the least bent. Otherwise the least violating one.
+      for (int r = 0; r < n; ++r) {
+        const ChainRoot& cr = roots[static_cast<std::size_t>(r)];
+        const double q_excess = std::max({p_.q_min - cr.q, cr.q - p_.q_max, 0.0}) / q_span;
+        const double t_excess = std::max(cr.theta - p_.max_bending, 0.0) / p_.max_bending;
+        const bool feasible = q_excess == 0.0 && t_excess == 0.0;
+        const double score = feasible ? (request.seed ? std::abs(cr.q - q_seed) : cr.theta) : q_excess + t_excess;
+        if (best < 0 || (feasible && !best_feasible) || (feasible == best_feasible && score < best_score)) {
+          best = r;
+          best_score = score;
+          best_feasible = feasible;
+        }
+      }
+      if (best_feasible) break;
+    }
     out.roots_per_chain[static_cast<std::size_t>(i)] = n;
     if (n == 0) {
       out.status = Status::unreachable;
       out.message = "target " + vec_str(request.target) + " m is outside the reach of " + chain_name(i) +
                     ": no bending angle in [0, pi] closes the chain";
       return;
-    }
-    // Prefer feasible roots: nearest the seed, else the least bent. Otherwise the least violating one.
-    int best = -1;
-    double best_score = 0.0;
-    bool best_feasible = false;
-    for (int r = 0; r < n; ++r) {
-      const ChainRoot& cr = roots[static_cast<std::size_t>(r)];
-      const double q_excess = std::max({p_.q_min - cr.q, cr.q - p_.q_max, 0.0}) / q_span;
-      const double t_excess = std::max(cr.theta - p_.max_bending, 0.0) / p_.max_bending;
-      const bool feasible = q_excess == 0.0 && t_excess == 0.0;
-      const double score =
-          feasible ? (request.seed ? std::abs(cr.q - (*request.seed)(i)) : cr.theta) : q_excess + t_excess;
-      if (best < 0 || (feasible && !best_feasible) || (feasible == best_feasible && score < best_score)) {
-        best = r;
-        best_score = score;
-        best_feasible = feasible;
-      }
     }
     const ChainRoot& cr = roots[static_cast<std::size_t>(best)];
     out.actuation(i) = cr.q;

@@ -22,8 +22,10 @@ class CdrModel final : public RobotModel {
     double theta, q;
   };
   static constexpr int kMaxRoots = 8;
-  //! All roots of chain i for platform attachment point c (theta in [0, pi]); returns their count.
-  int chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations = nullptr) const;
+  //! Roots of chain i for platform attachment point c (theta in [0, pi]); returns their count. With a seed
+  //! slider position, only the nearest root on each side of it (0 when none is near: scan all then).
+  int chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations = nullptr,
+                  const double* q_seed = nullptr) const;
 
  protected:
   void do_ik(const IkRequest& request, Solution& out) const override;
@@ -45,7 +47,7 @@ class CdrModel final : public RobotModel {
   // Fills A, B, J and the singularity measures from pose, actuation, bending angles and planes.
   void finish(Solution& out) const;
 
-  static constexpr int kGrid = 256;  // samples of [0, pi] for bracketing IK roots
+  static constexpr int kGrid = 128;  // samples of [0, pi] for bracketing IK roots
   const CdrParams& p_;
   std::array<Chain, 3> chains_;
   double sin_alpha_;

@@ -62,7 +62,8 @@ Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
   return pose.head<2>() + r * e;
 }
 
-int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations) const {
+int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations,
+                             const double* theta_seed) const {
   const double l2 = p_.link_length * p_.link_length;
   const auto& grid = grid_m_[static_cast<std::size_t>(i)];
   auto grid_f = [&](int k) { return (p - grid[static_cast<std::size_t>(k)]).squaredNorm() - l2; };
@@ -72,6 +73,7 @@ int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>
     *df = -2.0 * (p - m).dot(dm);
     return (p - m).squaredNorm() - l2;
   };
+  if (theta_seed) return scan_roots_near(-kPi, kPi, kGrid, grid_f, f, *theta_seed, thetas.data(), iterations);
   return scan_roots(-kPi, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
 }
 
@@ -91,46 +93,54 @@ void PlanarModel::do_ik(const IkRequest& request, Solution& out) const {
   Status status = Status::ok;
   for (int i = 0; i < 3; ++i) {
     const Vec2 p = joint_p(i, request.target);
-    const int n = chain_roots(i, p, thetas, &out.iterations);
+    // Warm: only the roots next to the seed; if none of them is feasible, every root is looked at.
+    int n = 0, best = -1;
+    bool best_feasible = false;
+    LimitInfo best_limit;
+    double best_dl = 0.0;
+    for (const bool local : {true, false}) {
+      if (local && !request.seed) continue;
+      const double dl_seed = request.seed ? (*request.seed)(i) : 0.0;
+      const double theta_seed = map_.kappa(dl_seed) * p_.segment_length;
+      n = chain_roots(i, p, thetas, &out.iterations, local ? &theta_seed : nullptr);
+      best = -1;
+      best_feasible = false;
+      double best_score = 0.0;
+      for (int r = 0; r < n; ++r) {
+        const double t = thetas[static_cast<std::size_t>(r)];
+        double dl = 0.0, at_m = 0.0, at_p = 0.0;
+        const bool has_dl = map_.displacement(t / p_.segment_length, dl);
+        passive_angles(i, t, request.target, at_m, at_p);
+        LimitInfo lim;
+        double excess = 0.0;
+        auto check = [&](LimitKind kind, double v, double lo, double hi) {
+          const double e = std::max({lo - v, v - hi, 0.0}) / (hi - lo);
+          if (e > 0.0 && lim.kind == LimitKind::none) lim = {kind, i, v, lo, hi};
+          excess += e;
+        };
+        check(LimitKind::bending, t, -p_.max_bending, p_.max_bending);
+        if (has_dl) check(LimitKind::actuation, dl, p_.actuator.min, p_.actuator.max);
+        else { excess += 1.0; if (lim.kind == LimitKind::none) lim = {LimitKind::actuation, i, 0.0, p_.actuator.min, p_.actuator.max}; }
+        check(LimitKind::passive_joint, at_m, p_.passive_min, p_.passive_max);
+        check(LimitKind::passive_joint, at_p, p_.passive_min, p_.passive_max);
+        const bool feasible = excess == 0.0;
+        const double score = feasible ? (request.seed ? std::abs(dl - dl_seed) : std::abs(t)) : excess;
+        if (best < 0 || (feasible && !best_feasible) || (feasible == best_feasible && score < best_score)) {
+          best = r;
+          best_score = score;
+          best_feasible = feasible;
+          best_limit = lim;
+          best_dl = dl;
+        }
+      }
+      if (best_feasible) break;
+    }
     out.roots_per_chain[static_cast<std::size_t>(i)] = n;
     if (n == 0) {
       out.status = Status::unreachable;
       out.message = "pose " + pose_str(request.target) + " is outside the reach of chain " + std::to_string(i + 1) +
                     ": no bending angle puts joint M at the link length from P";
       return;
-    }
-    // Prefer roots inside every limit: nearest the seed, else the least bent. Otherwise the least violating.
-    int best = -1;
-    double best_score = 0.0;
-    bool best_feasible = false;
-    LimitInfo best_limit;
-    double best_dl = 0.0;
-    for (int r = 0; r < n; ++r) {
-      const double t = thetas[static_cast<std::size_t>(r)];
-      double dl = 0.0, at_m = 0.0, at_p = 0.0;
-      const bool has_dl = map_.displacement(t / p_.segment_length, dl);
-      passive_angles(i, t, request.target, at_m, at_p);
-      LimitInfo lim;
-      double excess = 0.0;
-      auto check = [&](LimitKind kind, double v, double lo, double hi) {
-        const double e = std::max({lo - v, v - hi, 0.0}) / (hi - lo);
-        if (e > 0.0 && lim.kind == LimitKind::none) lim = {kind, i, v, lo, hi};
-        excess += e;
-      };
-      check(LimitKind::bending, t, -p_.max_bending, p_.max_bending);
-      if (has_dl) check(LimitKind::actuation, dl, p_.actuator.min, p_.actuator.max);
-      else { excess += 1.0; if (lim.kind == LimitKind::none) lim = {LimitKind::actuation, i, 0.0, p_.actuator.min, p_.actuator.max}; }
-      check(LimitKind::passive_joint, at_m, p_.passive_min, p_.passive_max);
-      check(LimitKind::passive_joint, at_p, p_.passive_min, p_.passive_max);
-      const bool feasible = excess == 0.0;
-      const double score = feasible ? (request.seed ? std::abs(dl - (*request.seed)(i)) : std::abs(t)) : excess;
-      if (best < 0 || (feasible && !best_feasible) || (feasible == best_feasible && score < best_score)) {
-        best = r;
-        best_score = score;
-        best_feasible = feasible;
-        best_limit = lim;
-        best_dl = dl;
-      }
     }
     const double t = thetas[static_cast<std::size_t>(best)];
     out.bending_angle(i) = t;

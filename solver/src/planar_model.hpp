@@ -19,8 +19,10 @@ class PlanarModel final : public RobotModel {
   Vec2 joint_p(int i, const Vec3& pose, Vec2* dp_dphi = nullptr) const;
 
   static constexpr int kMaxRoots = 8;
-  //! All bending angles in [-pi, pi] that put M_i at link length from p; returns their count.
-  int chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations = nullptr) const;
+  //! Bending angles in [-pi, pi] that put M_i at link length from p; returns their count. With a seed
+  //! angle, only the nearest root on each side of it (0 when none is near: scan all then).
+  int chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations = nullptr,
+                  const double* theta_seed = nullptr) const;
 
   const ActuatorMap& actuator() const { return map_; }
 
@@ -41,7 +43,7 @@ class PlanarModel final : public RobotModel {
   // Fills passive angles, A, B, J, singularity and residual from pose and bending angles.
   void finish(Solution& out) const;
 
-  static constexpr int kGrid = 256;  // samples of [-pi, pi] for bracketing IK roots
+  static constexpr int kGrid = 192;  // samples of [-pi, pi] for bracketing IK roots
   const PlanarParams& p_;
   ActuatorMap map_;
   std::array<Chain, 3> chains_;

@@ -14,6 +14,7 @@ add_executable(contimo_allocation_tests test_allocations.cpp)
 target_link_libraries(contimo_allocation_tests PRIVATE contimo_solver GTest::gtest_main)
 target_compile_definitions(contimo_allocation_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_allocation_tests)
+target_compile_options(contimo_allocation_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(contimo_allocation_tests PROPERTIES LABELS "solver" DISCOVERY_TIMEOUT 30)
 
 # The command-line tool, run as a user would.
