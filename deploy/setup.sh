@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# contimo set-up: installs the Debian packages the project needs (only those missing), configures and builds.
+# Idempotent: with everything in place a second run only rebuilds what changed.
+#
+#   deploy/setup.sh            install + build (build folder: $CONTIMO_BUILD_DIR, default ./build)
+#   deploy/setup.sh demo       ... then run the demo (the daemon with a demo client)
+#   deploy/setup.sh test       ... then run the whole test suite through CTest
+#   deploy/setup.sh bench      ... then run the solver benchmarks
+#   deploy/setup.sh --sanitize test   the same in an ASan/UBSan build (folder build-asan)
+#   deploy/setup.sh --tsan test       the same in a ThreadSanitizer build (folder build-tsan)
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+build=${CONTIMO_BUILD_DIR:-$root/build}
+cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+action=build
+
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) build=${CONTIMO_BUILD_DIR:-$root/build-asan}; cmake_args+=(-DCONTIMO_SANITIZE=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
+    --tsan) build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
+    --werror) cmake_args+=(-DCONTIMO_WERROR=ON) ;;
+    build|demo|test|bench) action=$arg ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
+
+# --- Debian packages -------------------------------------------------------------------------------------------
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  coinor-libipopt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  procps
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup.sh: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  say "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -q
+  "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  say "all ${#packages[@]} Debian packages present"
+fi
+
+# --- configure and build ---------------------------------------------------------------------------------------
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  say "configuring $build"
+  cmake -S "$root" -B "$build" "${cmake_args[@]}" >/dev/null
+fi
+say "building ($jobs jobs)"
+cmake --build "$build" -j "$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\] (Built target|Building|Linking)' || true
+[ "${PIPESTATUS[0]}" -eq 0 ] || { echo "setup.sh: build failed" >&2; exit 1; }
+
+# --- the action --------------------------------------------------------------------------------------------------
+case "$action" in
+  build) say "built; binaries in $build" ;;
+  demo)
+    if [ -x "$here/run-demo.sh" ] && [ -x "$build/service/contimod" ]; then
+      exec "$here/run-demo.sh" "$build"
+    fi
+    exec "$build/clients/contimo/contimo" demo --local
+    ;;
+  test)
+    say "running the test suite"
+    cd "$build" && exec ctest --output-on-failure -j "$jobs" --timeout 300
+    ;;
+  bench)
+    exec "$build/tests/bench/contimo_bench"
+    ;;
+esac
