@@ -1,0 +1,26 @@
+# contimo_wire: the one seam between IDL and solver types (daemon and clients).
+add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp)
+add_library(contimo::wire ALIAS contimo_wire)
+target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
+target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver fastrtps)
+target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
+contimo_target_options(contimo_wire)
+
+# contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
+add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp)
+target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
+target_link_libraries(contimo_service_core PUBLIC contimo::wire PRIVATE nlohmann_json::nlohmann_json)
+contimo_target_options(contimo_service_core)
+
+# contimod: the daemon.
+add_library(contimo_daemon STATIC daemon/dds_service.cpp)
+target_include_directories(contimo_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
+target_link_libraries(contimo_daemon PUBLIC contimo_service_core spdlog::spdlog)
+target_compile_definitions(contimo_daemon PRIVATE CONTIMO_VERSION="${PROJECT_VERSION}")
+contimo_target_options(contimo_daemon)
+
+add_executable(contimod daemon/main.cpp)
+target_link_libraries(contimod PRIVATE contimo_daemon CLI11::CLI11)
+target_compile_definitions(contimod PRIVATE CONTIMO_VERSION="${PROJECT_VERSION}")
+contimo_target_options(contimod)
+install(TARGETS contimod RUNTIME DESTINATION bin)

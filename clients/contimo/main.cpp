@@ -6,6 +6,9 @@
 
 #include "backend.hpp"
 #include "format.hpp"
+#ifdef CONTIMO_WITH_DDS
+#include "dds_backend.hpp"
+#endif
 
 namespace {
 
@@ -83,6 +86,13 @@ int main(int argc, char** argv) {
   app.add_option("--robot", o.robot, "Robot name, e.g. cdr or planar");
   app.add_option("--robot-file", o.robot_file, "A robot description file (JSON) to use (--local)");
   app.add_option("--robot-dir", o.robot_dir, "Directory of robot files (--local; default: the shipped robots)");
+#ifdef CONTIMO_WITH_DDS
+  cli::DdsOptions dds;
+  app.add_option("--timeout", dds.timeout_s, "Seconds to wait for the daemon (discovery and reply)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--domain", dds.domain, "DDS domain id of the daemon")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--profile", dds.profile, "Fast DDS XML profile (default: the loopback profile)");
+#endif
 
   auto* fk = app.add_subcommand("fk", "Forward kinematics: actuation -> pose");
   fk->add_option("--actuation", o.actuation, "a,b,c: CDR slider positions q [m]; planar tendon displacements [m]");
@@ -95,6 +105,12 @@ int main(int argc, char** argv) {
   auto* describe = app.add_subcommand("describe", "Print the robot's parameters (SI units)");
   auto* demo = app.add_subcommand("demo", "Solve IK and FK for both shipped robots and print the results");
   for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
+#ifdef CONTIMO_WITH_DDS
+  auto* status = app.add_subcommand("status", "Print the daemon's status topic (workers, queue, counts, latency)");
+  auto* ping = app.add_subcommand("ping", "Exit 0 when the daemon answers within --timeout (health check)");
+  status->fallthrough();
+  ping->fallthrough();
+#endif
 
   try {
     app.parse(argc, argv);
@@ -104,11 +120,22 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<cli::Backend> backend;
   try {
+#ifdef CONTIMO_WITH_DDS
+    if (status->parsed()) return cli::run_status(dds, o.json);
+    if (ping->parsed()) return cli::run_ping(dds, o.json);
+    if (!o.local) {
+      if (!o.robot_file.empty()) throw CLI::ValidationError("--robot-file", "needs --local");
+      backend = cli::make_dds_backend(dds);
+    } else {
+      backend = cli::make_local_backend(o.robot_dir, o.robot_file);
+    }
+#else
     if (!o.local) {
       std::cerr << "contimo: the daemon client is not available in this build; run with --local\n";
       return 2;
     }
     backend = cli::make_local_backend(o.robot_dir, o.robot_file);
+#endif
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
     return 3;

@@ -1,0 +1,141 @@
+#include "dds_backend.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "contimo_client/client.hpp"
+
+namespace contimo::cli {
+namespace {
+
+using client::Code;
+
+client::Millis millis(double s) { return client::Millis(static_cast<int64_t>(s * 1000.0)); }
+
+class DdsBackend final : public Backend {
+ public:
+  explicit DdsBackend(const DdsOptions& o) : client_(client::ClientOptions{o.domain, o.profile, ""}) {
+    call_.timeout = millis(o.timeout_s);
+    call_.warm_start = false;  // answers as --local gives them (no daemon-side seed)
+  }
+
+  Timed ik(const std::string& robot, const IkRequest& r) override { return timed("ik", client_.ik(robot, r, call_)); }
+  Timed fk(const std::string& robot, const FkRequest& r) override { return timed("fk", client_.fk(robot, r, call_)); }
+
+  RobotDescription describe(const std::string& robot) override {
+    client::Result r = client_.describe(robot, call_);
+    if (r.ok() && robot.empty()) {
+      std::string known;
+      for (const auto& n : nlohmann::json::parse(r.description)) known += (known.empty() ? "" : ", ") + n.get<std::string>();
+      throw std::runtime_error("unknown robot '' (known: " + known + ")");
+    }
+    if (r.code == Code::invalid_request) throw std::runtime_error(strip(r.message, "describe"));
+    if (!r.ok()) throw failure(r);
+    return client::description_of(r);
+  }
+
+ private:
+  //! Service statuses and unknown robots become errors, as the local backend throws them.
+  static Timed timed(const char* op, client::Result r) {
+    if (r.code == Code::invalid_request && r.message.find(": unknown robot '") != std::string::npos)
+      throw std::runtime_error(strip(r.message, op));
+    if (static_cast<int>(r.code) >= 100) throw failure(r);
+    return {std::move(r.solution), r.solve_time_us};
+  }
+  static std::string strip(const std::string& message, const char* op) {
+    const std::string prefix = std::string(op) + ": ";
+    return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+  }
+  static std::runtime_error failure(const client::Result& r) {
+    return std::runtime_error(std::string("contimod: ") + wire::to_string(r.code) +
+                              (r.message.empty() ? "" : ": " + r.message));
+  }
+
+  client::Client client_;
+  client::CallOptions call_;
+};
+
+nlohmann::json status_json(const contimo_msgs::ServiceStatus& s) {
+  nlohmann::json j;
+  j["instance_id"] = s.instance_id();
+  j["version"] = s.version();
+  j["uptime_s"] = s.uptime_s();
+  j["robots"] = s.robots();
+  j["workers"] = s.workers();
+  j["queue_capacity"] = s.queue_capacity();
+  j["queue_depth"] = s.queue_depth();
+  j["in_flight"] = s.in_flight();
+  j["received"] = s.received();
+  j["shutting_down"] = s.shutting_down();
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& c : s.counts())
+    counts[c.op()][wire::to_string(static_cast<Code>(c.status()))] = c.count();
+  j["counts"] = counts;
+  nlohmann::json lat = nlohmann::json::object();
+  for (const auto& l : s.latency())
+    lat[l.op()] = {{"samples", l.samples()}, {"p50_us", l.p50_us()}, {"p90_us", l.p90_us()},
+                   {"p99_us", l.p99_us()}, {"max_us", l.max_us()}};
+  j["latency_us"] = lat;
+  return j;
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> make_dds_backend(const DdsOptions& options) { return std::make_unique<DdsBackend>(options); }
+
+int run_status(const DdsOptions& options, bool json) {
+  client::Client c(client::ClientOptions{options.domain, options.profile, ""});
+  const auto all = c.status(millis(options.timeout_s));
+  if (all.empty()) {
+    std::cerr << "contimo: no contimod status on domain " << options.domain << " within " << options.timeout_s
+              << " s\n";
+    return 1;
+  }
+  if (json) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& s : all) arr.push_back(status_json(s));
+    std::cout << (arr.size() == 1 ? arr[0].dump() : arr.dump()) << std::endl;
+    return 0;
+  }
+  for (const auto& s : all) {
+    std::string robots;
+    for (const auto& r : s.robots()) robots += (robots.empty() ? "" : ", ") + r;
+    std::printf("contimod %s (version %s)%s\n", s.instance_id().c_str(), s.version().c_str(),
+                s.shutting_down() ? " SHUTTING DOWN" : "");
+    std::printf("  uptime      %.1f s\n  robots      %s\n  workers     %d\n  queue       %d / %d\n"
+                "  in flight   %d\n  received    %llu\n",
+                s.uptime_s(), robots.c_str(), s.workers(), s.queue_depth(), s.queue_capacity(), s.in_flight(),
+                static_cast<unsigned long long>(s.received()));
+    for (const auto& cnt : s.counts())
+      std::printf("  %-9s %-18s %llu\n", cnt.op().c_str(), wire::to_string(static_cast<Code>(cnt.status())),
+                  static_cast<unsigned long long>(cnt.count()));
+    for (const auto& l : s.latency())
+      std::printf("  latency %-9s p50 %.0f us  p90 %.0f us  p99 %.0f us  max %.0f us  (%llu samples)\n",
+                  l.op().c_str(), l.p50_us(), l.p90_us(), l.p99_us(), l.max_us(),
+                  static_cast<unsigned long long>(l.samples()));
+  }
+  return 0;
+}
+
+int run_ping(const DdsOptions& options, bool json) {
+  client::Client c(client::ClientOptions{options.domain, options.profile, ""});
+  client::CallOptions call;
+  call.timeout = millis(options.timeout_s);
+  const auto t0 = std::chrono::steady_clock::now();
+  client::Result r = c.ping(call);
+  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (json)
+    std::cout << nlohmann::json{{"status", wire::to_string(r.code)}, {"round_trip_us", r.round_trip_us},
+                                {"total_ms", total_ms}}.dump()
+              << std::endl;
+  else if (r.ok())
+    std::printf("contimod answered: round trip %.0f us (%.1f ms including discovery)\n", r.round_trip_us, total_ms);
+  else
+    std::fprintf(stderr, "contimo: no answer from contimod on domain %d: %s\n", options.domain,
+                 wire::to_string(r.code));
+  return r.ok() ? 0 : 1;
+}
+
+}  // namespace contimo::cli

@@ -1,0 +1,94 @@
+#pragma once
+//! The C++ client of contimod: typed synchronous and asynchronous (future) calls with timeouts.
+//! A Client owns one DDS participant; it is thread-safe (many threads may call one Client).
+
+#include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contimo.h"
+#include "contimo/robot_description.hpp"
+#include "contimo/types.hpp"
+#include "contimo_wire/wire.hpp"
+
+namespace contimo::client {
+
+using wire::Code;
+using Millis = std::chrono::milliseconds;
+
+struct ClientOptions {
+  int domain = 0;
+  std::string profile;    //!< XML profile; empty: the loopback profile; "none": Fast DDS defaults
+  std::string client_id;  //!< empty: host-pid-random (unique per Client)
+};
+
+struct CallOptions {
+  Millis timeout{2000};                  //!< no reply by then: Code::timeout (counted as lost)
+  bool warm_start = true;                //!< let the daemon seed from this client's last solution
+  std::chrono::microseconds deadline{0};  //!< daemon-side budget; 0: the daemon's default
+  contimo_msgs::Model model = contimo_msgs::MODEL_CONSTANT_CURVATURE;
+};
+
+//! The outcome of one call. `solution` is filled for ik/fk replies (status ok or a solver status).
+struct Result {
+  Code code = Code::internal;
+  std::string message;
+  Solution solution;
+  double solve_time_us = 0.0;  //!< measured in the daemon
+  std::string description;     //!< describe: describe_json text (or a JSON array of robot names)
+  double round_trip_us = 0.0;  //!< measured here, send to reply
+  uint64_t request_id = 0;
+  bool ok() const { return code == Code::ok; }
+};
+
+struct Counters {
+  uint64_t sent = 0;
+  uint64_t replies = 0;    //!< matched to a pending call
+  uint64_t lost = 0;       //!< calls that timed out
+  uint64_t late = 0;       //!< replies that arrived after their call timed out
+  uint64_t misrouted = 0;  //!< replies for another client or with a foreign related sample identity
+};
+
+class Client {
+ public:
+  //! Creates the participant and endpoints (does not wait). Throws std::runtime_error.
+  explicit Client(ClientOptions options = {});
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  //! Waits until the daemon is matched and has answered a ping. False on timeout.
+  bool wait_for_service(Millis timeout);
+
+  std::future<Result> ik_async(const std::string& robot, const IkRequest& request, const CallOptions& o = {});
+  std::future<Result> fk_async(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
+  std::future<Result> ping_async(const CallOptions& o = {});
+  //! Empty robot: the description field holds a JSON array of the robots served.
+  std::future<Result> describe_async(const std::string& robot, const CallOptions& o = {});
+  //! Sends a raw request as it is (tests and tools); client_id, request_id and sent_ns are set here.
+  std::future<Result> send_async(contimo_msgs::Request request, const CallOptions& o = {});
+
+  Result ik(const std::string& robot, const IkRequest& request, const CallOptions& o = {});
+  Result fk(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
+  Result ping(const CallOptions& o = {});
+  Result describe(const std::string& robot, const CallOptions& o = {});
+
+  //! The latest status sample of every daemon instance seen within `timeout` (waits for the first one).
+  std::vector<contimo_msgs::ServiceStatus> status(Millis timeout);
+
+  const std::string& client_id() const;
+  Counters counters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+//! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
+RobotDescription description_of(const Result& r);
+
+}  // namespace contimo::client

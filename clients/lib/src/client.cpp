@@ -1,0 +1,392 @@
+#include "contimo_client/client.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+#include <thread>
+#include <unistd.h>
+
+#include "contimoPubSubTypes.h"
+#include "contimo_idl/type_objects.hpp"
+#include "contimo_wire/profile.hpp"
+#include "contimo_wire/qos.hpp"
+
+namespace contimo::client {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+template <class T>
+T* check(T* entity, const char* what) {
+  if (!entity) throw std::runtime_error(std::string("cannot create the DDS ") + what);
+  return entity;
+}
+
+uint64_t now_ns() {
+  return static_cast<uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
+}
+
+//! host-pid-random, restricted to characters that need no quoting in a filter parameter.
+std::string make_client_id() {
+  char host[64] = {};
+  gethostname(host, sizeof host - 1);
+  std::string h;
+  for (const char* p = host; *p; ++p)
+    if (std::isalnum(static_cast<unsigned char>(*p)) || *p == '-') h += *p;
+  std::random_device rd;
+  std::mt19937_64 rng((uint64_t{rd()} << 32) ^ rd() ^ now_ns());
+  static std::atomic<unsigned> counter{0};
+  char tail[32];
+  std::snprintf(tail, sizeof tail, "%08llx", static_cast<unsigned long long>(rng() & 0xffffffffu));
+  return (h.empty() ? "host" : h) + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tail;
+}
+
+Result immediate(Code code, std::string message) {
+  Result r;
+  r.code = code;
+  r.message = std::move(message);
+  return r;
+}
+
+std::future<Result> ready(Result r) {
+  std::promise<Result> p;
+  p.set_value(std::move(r));
+  return p.get_future();
+}
+
+}  // namespace
+
+struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
+  struct Pending {
+    std::promise<Result> promise;
+    Clock::time_point sent;
+    Clock::time_point deadline;
+    eprosima::fastrtps::rtps::SampleIdentity identity;
+  };
+
+  ClientOptions options;
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::Topic* request_topic = nullptr;
+  fdds::Topic* reply_topic = nullptr;
+  fdds::ContentFilteredTopic* filtered = nullptr;
+  fdds::Topic* status_topic = nullptr;
+  fdds::DataWriter* writer = nullptr;
+  fdds::DataReader* reader = nullptr;
+  fdds::DataReader* status_reader = nullptr;
+  std::mutex status_mutex;
+
+  std::mutex mutex;  // pending, next_id, the write itself (so a reply never precedes its entry)
+  std::map<uint64_t, Pending> pending;
+  uint64_t next_id = 0;
+  Counters counters;
+
+  std::mutex match_mutex;
+  std::condition_variable match_cv;
+  int writer_matched = 0, reader_matched = 0;
+  bool is_ready = false;  // matched and a ping answered since the last (re)match
+  std::mutex handshake_mutex;
+
+  std::thread reaper;
+  std::mutex reaper_mutex;
+  std::condition_variable reaper_cv;
+  bool quit = false;
+
+  explicit Impl(ClientOptions o) : options(std::move(o)) {
+    if (options.client_id.empty()) options.client_id = make_client_id();
+    for (char ch : options.client_id)
+      if (ch == '\'' || ch == '"' || ch == '\\') throw std::runtime_error("client_id must not contain quotes");
+    wire::load_profile(options.profile);
+    idl::register_type_objects();  // before the content filter (FIELD-NOTES)
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
+    pqos.name("contimo client " + options.client_id);
+    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos),
+                        "participant");
+    fdds::TypeSupport request_type(new contimo_msgs::RequestPubSubType());
+    fdds::TypeSupport reply_type(new contimo_msgs::ReplyPubSubType());
+    fdds::TypeSupport status_type(new contimo_msgs::ServiceStatusPubSubType());
+    request_type.register_type(participant);
+    reply_type.register_type(participant);
+    status_type.register_type(participant);
+    request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
+                                                    fdds::TOPIC_QOS_DEFAULT), "request topic");
+    reply_topic = check(participant->create_topic(wire::reply_topic, reply_type.get_type_name(),
+                                                  fdds::TOPIC_QOS_DEFAULT), "reply topic");
+    status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
+                                                   fdds::TOPIC_QOS_DEFAULT), "status topic");
+    // Only this client's replies reach this reader; the daemon's writer evaluates the filter.
+    filtered = check(participant->create_contentfilteredtopic(
+                         std::string(wire::reply_topic) + "/" + options.client_id, reply_topic,
+                         wire::reply_filter_expression, {"'" + options.client_id + "'"}),
+                     "content-filtered reply topic");
+    publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
+    subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    reader = check(subscriber->create_datareader(filtered, wire::reply_reader_qos(), this), "reply reader");
+    writer = check(publisher->create_datawriter(request_topic, wire::request_writer_qos(), this), "request writer");
+    reaper = std::thread([this] { reap_loop(); });
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard<std::mutex> lock(reaper_mutex);
+      quit = true;
+    }
+    reaper_cv.notify_all();
+    if (reaper.joinable()) reaper.join();
+    if (reader) reader->set_listener(nullptr);
+    if (writer) writer->set_listener(nullptr);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      for (auto& [id, p] : pending) p.promise.set_value(immediate(Code::timeout, "the client was closed"));
+      pending.clear();
+    }
+    if (status_reader) subscriber->delete_datareader(status_reader);
+    subscriber->delete_datareader(reader);
+    publisher->delete_datawriter(writer);
+    participant->delete_subscriber(subscriber);
+    participant->delete_publisher(publisher);
+    participant->delete_contentfilteredtopic(filtered);
+    participant->delete_topic(status_topic);
+    participant->delete_topic(reply_topic);
+    participant->delete_topic(request_topic);
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    std::lock_guard<std::mutex> lock(match_mutex);
+    writer_matched = s.current_count;
+    if (s.current_count_change != 0) is_ready = false;  // a daemon came or went: handshake again
+    match_cv.notify_all();
+  }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    std::lock_guard<std::mutex> lock(match_mutex);
+    reader_matched = s.current_count;
+    if (s.current_count_change != 0) is_ready = false;
+    match_cv.notify_all();
+  }
+
+  void on_data_available(fdds::DataReader* r) override {
+    contimo_msgs::Reply reply;
+    fdds::SampleInfo info;
+    while (r->take_next_sample(&reply, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const auto now = Clock::now();
+      std::lock_guard<std::mutex> lock(mutex);
+      if (reply.client_id() != options.client_id) {
+        ++counters.misrouted;
+        continue;
+      }
+      auto it = pending.find(reply.request_id());
+      if (it == pending.end()) {
+        ++counters.late;
+        continue;
+      }
+      if (!(info.related_sample_identity == it->second.identity)) {
+        ++counters.misrouted;
+        continue;
+      }
+      Result res;
+      res.code = static_cast<Code>(reply.status());
+      res.message = reply.message();
+      res.request_id = reply.request_id();
+      res.round_trip_us = std::chrono::duration<double, std::micro>(now - it->second.sent).count();
+      if (reply.op() == contimo_msgs::OP_IK || reply.op() == contimo_msgs::OP_FK) {
+        res.solution = wire::to_solution(reply);
+        res.solve_time_us = reply.solve_time_us();
+      }
+      res.description = std::move(reply.description());
+      ++counters.replies;
+      it->second.promise.set_value(std::move(res));
+      pending.erase(it);
+    }
+  }
+
+  void reap_loop() {
+    std::unique_lock<std::mutex> lock(reaper_mutex);
+    while (!reaper_cv.wait_for(lock, std::chrono::milliseconds(5), [this] { return quit; })) {
+      const auto now = Clock::now();
+      std::lock_guard<std::mutex> plock(mutex);
+      for (auto it = pending.begin(); it != pending.end();) {
+        if (now >= it->second.deadline) {
+          it->second.promise.set_value(immediate(Code::timeout, "no reply within the timeout"));
+          ++counters.lost;
+          it = pending.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+  }
+
+  bool wait_matched(Clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(match_mutex);
+    return match_cv.wait_until(lock, deadline, [this] { return writer_matched > 0 && reader_matched > 0; });
+  }
+
+  //! Matched both ways and one ping answered: until then the daemon's writer may not know our reader.
+  bool ensure_ready(Clock::time_point deadline) {
+    {
+      std::lock_guard<std::mutex> lock(match_mutex);
+      if (is_ready) return true;
+    }
+    std::lock_guard<std::mutex> hs(handshake_mutex);
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(match_mutex);
+        if (is_ready) return true;
+      }
+      if (!wait_matched(deadline)) return false;
+      const auto now = Clock::now();
+      if (now >= deadline) return false;
+      CallOptions o;
+      o.timeout = std::min(Millis(250), std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
+      contimo_msgs::Request ping;
+      ping.op(contimo_msgs::OP_PING);
+      Result r = send(std::move(ping), o).get();
+      if (r.code != Code::timeout) {
+        std::lock_guard<std::mutex> lock(match_mutex);
+        is_ready = true;
+        return true;
+      }
+    }
+  }
+
+  std::future<Result> send(contimo_msgs::Request request, const CallOptions& o) {
+    request.client_id(options.client_id);
+    request.warm_start(o.warm_start);
+    request.model(o.model);
+    request.deadline_ns(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(o.deadline).count()));
+    std::lock_guard<std::mutex> lock(mutex);
+    const uint64_t id = ++next_id;
+    request.request_id(id);
+    const auto sent = Clock::now();
+    request.sent_ns(now_ns());
+    Pending& p = pending[id];
+    p.sent = sent;
+    p.deadline = sent + o.timeout;
+    std::future<Result> f = p.promise.get_future();
+    eprosima::fastrtps::rtps::WriteParams params;
+    bool written = false;
+    try {
+      written = writer->write(&request, params);
+    } catch (const std::exception&) {  // e.g. a sequence over its IDL bound
+      written = false;
+    }
+    if (!written) {
+      p.promise.set_value(immediate(Code::invalid_request, "the request could not be serialised or written"));
+      pending.erase(id);
+      return f;
+    }
+    p.identity = params.sample_identity();
+    ++counters.sent;
+    return f;
+  }
+
+  std::future<Result> call(contimo_msgs::Request request, const CallOptions& o) {
+    if (!ensure_ready(Clock::now() + o.timeout)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++counters.lost;
+      return client::ready(immediate(Code::timeout, "the contimod service was not found within the timeout"));
+    }
+    return send(std::move(request), o);
+  }
+};
+
+Client::Client(ClientOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+Client::~Client() = default;
+
+bool Client::wait_for_service(Millis timeout) { return impl_->ensure_ready(Clock::now() + timeout); }
+
+std::future<Result> Client::ik_async(const std::string& robot, const IkRequest& request, const CallOptions& o) {
+  contimo_msgs::Request r;
+  r.robot(robot);
+  wire::fill_ik(request, r);
+  return impl_->call(std::move(r), o);
+}
+std::future<Result> Client::fk_async(const std::string& robot, const FkRequest& request, const CallOptions& o) {
+  contimo_msgs::Request r;
+  r.robot(robot);
+  wire::fill_fk(request, r);
+  return impl_->call(std::move(r), o);
+}
+std::future<Result> Client::ping_async(const CallOptions& o) {
+  contimo_msgs::Request r;
+  r.op(contimo_msgs::OP_PING);
+  return impl_->call(std::move(r), o);
+}
+std::future<Result> Client::describe_async(const std::string& robot, const CallOptions& o) {
+  contimo_msgs::Request r;
+  r.op(contimo_msgs::OP_DESCRIBE);
+  r.robot(robot);
+  return impl_->call(std::move(r), o);
+}
+std::future<Result> Client::send_async(contimo_msgs::Request request, const CallOptions& o) {
+  return impl_->call(std::move(request), o);
+}
+
+Result Client::ik(const std::string& robot, const IkRequest& request, const CallOptions& o) {
+  return ik_async(robot, request, o).get();
+}
+Result Client::fk(const std::string& robot, const FkRequest& request, const CallOptions& o) {
+  return fk_async(robot, request, o).get();
+}
+Result Client::ping(const CallOptions& o) { return ping_async(o).get(); }
+Result Client::describe(const std::string& robot, const CallOptions& o) { return describe_async(robot, o).get(); }
+
+std::vector<contimo_msgs::ServiceStatus> Client::status(Millis timeout) {
+  Impl& m = *impl_;
+  std::lock_guard<std::mutex> lock(m.status_mutex);
+  if (!m.status_reader)
+    m.status_reader = check(m.subscriber->create_datareader(m.status_topic, wire::status_reader_qos()),
+                            "status reader");
+  std::map<std::string, contimo_msgs::ServiceStatus> latest;
+  const auto deadline = Clock::now() + timeout;
+  while (latest.empty()) {
+    const auto left = deadline - Clock::now();
+    if (left <= Clock::duration::zero()) break;
+    eprosima::fastrtps::Duration_t wait(std::chrono::duration<double>(left).count());
+    if (!m.status_reader->wait_for_unread_message(wait)) break;
+    contimo_msgs::ServiceStatus st;
+    fdds::SampleInfo info;
+    while (m.status_reader->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) latest[st.instance_id()] = st;
+  }
+  std::vector<contimo_msgs::ServiceStatus> out;
+  for (auto& [id, st] : latest) out.push_back(std::move(st));
+  return out;
+}
+
+const std::string& Client::client_id() const { return impl_->options.client_id; }
+
+Counters Client::counters() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->counters;
+}
+
+RobotDescription description_of(const Result& r) {
+  if (!r.ok()) throw std::runtime_error(r.message.empty() ? std::string("describe failed: ") + to_string(r.code)
+                                                          : r.message);
+  return parse_robot_description(r.description, r.message.empty() ? "contimod" : r.message);
+}
+
+}  // namespace contimo::client

@@ -1,0 +1,44 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Loopback-only Fast DDS profile: what the README commands, the demo and the tests use.
+     Builtin transports are off so nothing (not even discovery multicast) leaves the machine:
+     shared memory plus UDPv4 restricted to 127.0.0.1, discovery through the initial peer 127.0.0.1.
+     Real networks get their own profile. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>contimo_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>contimo_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <!-- initial-peer announcements reach participant ids 0..31 on 127.0.0.1 -->
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="contimo_loopback" is_default_profile="true">
+      <rtps>
+        <name>contimo</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>contimo_shm</transport_id>
+          <transport_id>contimo_udp_loopback</transport_id>
+        </userTransports>
+        <builtin>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

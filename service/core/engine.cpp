@@ -1,0 +1,215 @@
+#include "contimo_service/engine.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace contimo::service {
+namespace {
+
+double us_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+std::string known_robots(const RobotRegistry& r) {
+  std::string s;
+  for (const auto& n : r.names()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
+
+Engine::Engine(EngineConfig config, ReplySink& sink)
+    : config_(std::move(config)), sink_(sink), cache_(config_.warm_cache_capacity, config_.warm_cache_idle) {
+  const std::string dir = config_.robot_dir.empty() ? default_robot_dir() : config_.robot_dir;
+  shared_ = RobotRegistry::load_directory(dir);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  worker_count_ = config_.workers > 0 ? static_cast<std::size_t>(config_.workers) : cores;
+  for (std::size_t i = 0; i < worker_count_; ++i) per_worker_.push_back(RobotRegistry::load_directory(dir));
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& n : shared_.names()) {
+    names.push_back(n);
+    descriptions_.emplace_back(n, describe_json(shared_.find(n)->description(), -1));
+  }
+  robot_list_json_ = names.dump();
+}
+
+Engine::~Engine() { stop(); }
+
+void Engine::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!workers_.empty() || quit_) return;
+  for (std::size_t i = 0; i < worker_count_; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
+}
+
+std::size_t Engine::queue_depth() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.size();
+}
+
+void Engine::finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
+                    contimo_msgs::Reply& reply) {
+  reply.client_id(request.client_id());
+  reply.request_id(request.request_id());
+  reply.op(request.op());
+  reply.sent_ns(request.sent_ns());
+  sink_.send(route, reply);
+  metrics_.record(request.op(), reply.status(), us_between(received, Clock::now()));
+}
+
+void Engine::reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
+                       wire::Code code, std::string message) {
+  contimo_msgs::Reply reply;
+  reply.status(static_cast<int32_t>(code));
+  reply.message(std::move(message));
+  finish(request, route, received, reply);
+}
+
+void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::time_point received) {
+  metrics_.received();
+  if (auto problem = wire::validate(request)) {
+    reply_now(request, route, received, wire::Code::invalid_request, std::move(*problem));
+    return;
+  }
+  if (stopping_.load()) {
+    reply_now(request, route, received, wire::Code::shutting_down, "the service is shutting down");
+    return;
+  }
+  switch (request.op()) {
+    case contimo_msgs::OP_PING:
+      reply_now(request, route, received, wire::Code::ok, "");
+      return;
+    case contimo_msgs::OP_DESCRIBE: {
+      contimo_msgs::Reply reply;
+      if (request.robot().empty()) {
+        reply.status(static_cast<int32_t>(wire::Code::ok));
+        reply.description(robot_list_json_);
+      } else {
+        auto it = std::find_if(descriptions_.begin(), descriptions_.end(),
+                               [&](const auto& d) { return d.first == request.robot(); });
+        if (it == descriptions_.end()) {
+          reply.status(static_cast<int32_t>(wire::Code::invalid_request));
+          reply.message("describe: unknown robot '" + request.robot() + "' (known: " + known_robots(shared_) + ")");
+        } else {
+          reply.status(static_cast<int32_t>(wire::Code::ok));
+          reply.description(it->second);
+          reply.message(shared_.find(request.robot())->description().source);  // the robot file's path
+        }
+      }
+      finish(request, route, received, reply);
+      return;
+    }
+    default:
+      break;
+  }
+  if (!shared_.find(request.robot())) {
+    reply_now(request, route, received, wire::Code::invalid_request,
+              std::string(wire::to_string(request.op())) + ": unknown robot '" + request.robot() +
+                  "' (known: " + known_robots(shared_) + ")");
+    return;
+  }
+  auto budget = request.deadline_ns() == 0
+                    ? config_.default_deadline
+                    : std::chrono::duration_cast<std::chrono::microseconds>(
+                          std::chrono::nanoseconds(std::min<uint64_t>(request.deadline_ns(), uint64_t{1} << 62)));
+  budget = std::min(budget, config_.max_deadline);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (queue_.size() < config_.queue_capacity && !quit_) {
+      queue_.push_back(Job{std::move(request), route, received, received + budget});
+      lock.unlock();
+      cv_.notify_one();
+      return;
+    }
+  }
+  reply_now(request, route, received, wire::Code::overloaded,
+            "the request queue is full (" + std::to_string(config_.queue_capacity) + "); retry later");
+}
+
+void Engine::worker_loop(std::size_t index) {
+  const RobotRegistry& registry = per_worker_[index];
+  contimo_msgs::Reply reply;
+  for (;;) {
+    Job job;
+    bool drain_expired = false;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [&] { return quit_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // quit and drained
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      in_flight_.fetch_add(1, std::memory_order_relaxed);
+      drain_expired = quit_ && Clock::now() - stop_time_ > config_.drain_budget;
+    }
+    if (drain_expired) {
+      reply_now(job.request, job.route, job.received, wire::Code::shutting_down,
+                "the service shut down before this request was solved");
+    } else if (Clock::now() > job.deadline) {
+      reply_now(job.request, job.route, job.received, wire::Code::deadline_exceeded,
+                "the deadline passed while the request was queued");
+    } else {
+      reply = contimo_msgs::Reply();
+      solve(registry, job, reply);
+      if (Clock::now() > job.deadline) {
+        reply_now(job.request, job.route, job.received, wire::Code::deadline_exceeded,
+                  "the deadline passed during the solve");
+      } else {
+        finish(job.request, job.route, job.received, reply);
+      }
+    }
+    in_flight_.fetch_sub(1, std::memory_order_relaxed);
+  }
+}
+
+void Engine::solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply) {
+  const contimo_msgs::Request& r = job.request;
+  const RobotModel* model = registry.find(r.robot());
+  if (!model) {  // cannot happen: submit() checked the shared registry, loaded from the same files
+    reply.status(static_cast<int32_t>(wire::Code::internal));
+    reply.message("robot '" + r.robot() + "' missing in the worker");
+    return;
+  }
+  const bool use_cache = r.warm_start() && r.seed().empty();
+  const std::string key = use_cache || r.warm_start() ? WarmCache::key(r.client_id(), r.robot(), r.model()) : "";
+  std::optional<WarmCache::Entry> cached;
+  if (use_cache) cached = cache_.find(key);
+  if (config_.test_solve_delay.count() > 0) std::this_thread::sleep_for(config_.test_solve_delay);
+  const auto t0 = Clock::now();
+  Solution s;
+  if (r.op() == contimo_msgs::OP_IK) {
+    IkRequest q = wire::to_ik(r);
+    if (cached) q.seed = cached->actuation;
+    s = model->ik(q);
+  } else {
+    FkRequest q = wire::to_fk(r);
+    if (cached) q.seed = cached->pose;
+    s = model->fk(q);
+  }
+  reply.solve_time_us(us_between(t0, Clock::now()));
+  if (cached) s.seed_source = SeedSource::client_cache;
+  if (r.warm_start() && s.status == Status::ok) cache_.put(key, WarmCache::Entry{s.pose, s.actuation});
+  wire::fill_reply(s, reply);
+}
+
+void Engine::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!quit_) {
+      quit_ = true;
+      stop_time_ = Clock::now();
+    }
+    stopping_.store(true);
+  }
+  cv_.notify_all();
+  for (auto& t : workers_)
+    if (t.joinable()) t.join();
+  // Requests queued without workers ever started (start() not called) are answered too.
+  std::deque<Job> rest;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    rest.swap(queue_);
+  }
+  for (Job& job : rest)
+    reply_now(job.request, job.route, job.received, wire::Code::shutting_down, "the service is shutting down");
+}
+
+}  // namespace contimo::service

@@ -1,0 +1,108 @@
+#pragma once
+//! The request path without DDS: decode, validate, admit (bounded queue, deadline), dispatch to the
+//! worker pool, reply. The DDS layer feeds it requests and gives it a ReplySink; tests give it a fake one.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <fastdds/rtps/common/SampleIdentity.h>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo_service/metrics.hpp"
+#include "contimo_service/warm_cache.hpp"
+#include "contimo_wire/wire.hpp"
+
+namespace contimo::service {
+
+using Clock = std::chrono::steady_clock;
+//! Where a reply goes: the request's sample identity (the reply's related_sample_identity).
+using Route = eprosima::fastrtps::rtps::SampleIdentity;
+
+struct EngineConfig {
+  std::string robot_dir;                          //!< empty: contimo::default_robot_dir()
+  int workers = 0;                                //!< 0: one per core
+  std::size_t queue_capacity = 256;               //!< requests waiting for a worker, beyond which: overloaded
+  std::chrono::microseconds default_deadline{std::chrono::milliseconds(1000)};
+  std::chrono::microseconds max_deadline{std::chrono::seconds(60)};
+  std::size_t warm_cache_capacity = 10000;        //!< (client, robot, model) entries
+  std::chrono::milliseconds warm_cache_idle{std::chrono::minutes(5)};
+  std::chrono::milliseconds drain_budget{std::chrono::milliseconds(500)};  //!< at shutdown; then shutting_down
+  std::chrono::microseconds test_solve_delay{0};  //!< tests only: extra time per solve (to fill the queue)
+};
+
+//! Sends a finished reply. Called from intake and worker threads concurrently: must be thread-safe.
+class ReplySink {
+ public:
+  virtual ~ReplySink() = default;
+  virtual void send(const Route& route, contimo_msgs::Reply& reply) = 0;
+};
+
+class Engine {
+ public:
+  //! Loads the robots (one registry per worker: no shared solver state). Throws RobotFileError.
+  Engine(EngineConfig config, ReplySink& sink);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  void start();
+  //! Takes one request from the transport. Ping, describe and rejections are answered at once on the
+  //! calling thread; ik/fk are queued or answered `overloaded`. Never throws, never blocks on a solve.
+  void submit(contimo_msgs::Request&& request, const Route& route, Clock::time_point received = Clock::now());
+  //! Stops admitting (new requests: shutting_down), drains the queue within the drain budget, answers the
+  //! rest shutting_down, joins the workers. Idempotent.
+  void stop();
+
+  std::vector<std::string> robots() const { return shared_.names(); }
+  int workers() const { return static_cast<int>(workers_.size() ? workers_.size() : worker_count_); }
+  std::size_t queue_capacity() const { return config_.queue_capacity; }
+  std::size_t queue_depth() const;
+  int in_flight() const { return in_flight_.load(std::memory_order_relaxed); }
+  bool stopping() const { return stopping_.load(); }
+  const Metrics& metrics() const { return metrics_; }
+  WarmCache& warm_cache() { return cache_; }
+
+ private:
+  struct Job {
+    contimo_msgs::Request request;
+    Route route;
+    Clock::time_point received;
+    Clock::time_point deadline;
+  };
+
+  void worker_loop(std::size_t index);
+  void solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply);
+  void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
+                 wire::Code code, std::string message);
+  void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
+              contimo_msgs::Reply& reply);
+
+  EngineConfig config_;
+  ReplySink& sink_;
+  RobotRegistry shared_;                 // validation and describe only
+  std::vector<RobotRegistry> per_worker_;
+  std::vector<std::pair<std::string, std::string>> descriptions_;  // name -> describe_json
+  std::string robot_list_json_;
+  std::size_t worker_count_ = 1;
+
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Job> queue_;
+  bool quit_ = false;
+  Clock::time_point stop_time_{};
+  std::atomic<bool> stopping_{false};
+  std::atomic<int> in_flight_{0};
+  std::vector<std::thread> workers_;
+
+  Metrics metrics_;
+  WarmCache cache_;
+};
+
+}  // namespace contimo::service

@@ -1,0 +1,230 @@
+#include "dds_service.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <spdlog/spdlog.h>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "contimoPubSubTypes.h"
+#include "contimo_idl/type_objects.hpp"
+#include "contimo_wire/profile.hpp"
+#include "contimo_wire/qos.hpp"
+
+namespace contimo::service {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+template <class T>
+T* check(T* entity, const char* what) {
+  if (!entity) throw std::runtime_error(std::string("cannot create the DDS ") + what);
+  return entity;
+}
+
+}  // namespace
+
+struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListener {
+  DaemonConfig& config;
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::Topic* request_topic = nullptr;
+  fdds::Topic* reply_topic = nullptr;
+  fdds::Topic* status_topic = nullptr;
+  fdds::DataReader* request_reader = nullptr;
+  fdds::DataWriter* reply_writer = nullptr;
+  fdds::DataWriter* status_writer = nullptr;
+  std::unique_ptr<Engine> engine;
+  Clock::time_point started = Clock::now();
+
+  std::thread status_thread;
+  std::mutex status_mutex;
+  std::condition_variable status_cv;
+  bool status_quit = false;
+  std::atomic<uint64_t> write_errors{0};
+
+  explicit Impl(DaemonConfig& c) : config(c) {
+    engine = std::make_unique<Engine>(config.engine, *this);
+    wire::load_profile(config.profile);
+    idl::register_type_objects();  // writer-side evaluation of the clients' content filters
+    auto* factory = fdds::DomainParticipantFactory::get_instance();
+    fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
+    pqos.name("contimod " + config.instance_id);
+    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos),
+                        "participant");
+    fdds::TypeSupport request_type(new contimo_msgs::RequestPubSubType());
+    fdds::TypeSupport reply_type(new contimo_msgs::ReplyPubSubType());
+    fdds::TypeSupport status_type(new contimo_msgs::ServiceStatusPubSubType());
+    request_type.register_type(participant);
+    reply_type.register_type(participant);
+    status_type.register_type(participant);
+    request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
+                                                    fdds::TOPIC_QOS_DEFAULT), "request topic");
+    reply_topic = check(participant->create_topic(wire::reply_topic, reply_type.get_type_name(),
+                                                  fdds::TOPIC_QOS_DEFAULT), "reply topic");
+    status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
+                                                   fdds::TOPIC_QOS_DEFAULT), "status topic");
+    publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
+    subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    reply_writer = check(publisher->create_datawriter(reply_topic, wire::reply_writer_qos()), "reply writer");
+    status_writer = check(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
+  }
+
+  void start() {
+    engine->start();
+    // The reader comes last: requests arrive only once the workers and the reply writer exist.
+    request_reader = check(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
+                           "request reader");
+    status_thread = std::thread([this] { status_loop(); });
+  }
+
+  void stop() {
+    if (engine) engine->stop();  // new requests get shutting_down; queued ones are finished or answered
+    {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      status_quit = true;
+    }
+    status_cv.notify_all();
+    if (status_thread.joinable()) status_thread.join();
+    if (participant) {
+      if (request_reader) {
+        request_reader->set_listener(nullptr);
+        subscriber->delete_datareader(request_reader);
+      }
+      if (status_writer) publisher->delete_datawriter(status_writer);
+      if (reply_writer) publisher->delete_datawriter(reply_writer);
+      participant->delete_subscriber(subscriber);
+      participant->delete_publisher(publisher);
+      participant->delete_topic(status_topic);
+      participant->delete_topic(reply_topic);
+      participant->delete_topic(request_topic);
+      fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+      participant = nullptr;
+    }
+  }
+
+  // ReplySink: called from the intake (listener) and worker threads; DataWriter::write is thread-safe.
+  void send(const Route& route, contimo_msgs::Reply& reply) override {
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity(route);
+    if (!reply_writer->write(&reply, params)) write_errors.fetch_add(1, std::memory_order_relaxed);
+  }
+
+  void on_data_available(fdds::DataReader* reader) override {
+    contimo_msgs::Request request;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&request, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      engine->submit(std::move(request), info.sample_identity, Clock::now());
+      request = contimo_msgs::Request();
+    }
+  }
+
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    spdlog::debug("request writers matched: {} ({:+d})", s.current_count, s.current_count_change);
+  }
+
+  contimo_msgs::ServiceStatus snapshot() const {
+    contimo_msgs::ServiceStatus st;
+    st.instance_id(config.instance_id);
+    st.version(CONTIMO_VERSION);
+    st.uptime_s(std::chrono::duration<double>(Clock::now() - started).count());
+    st.robots(engine->robots());
+    st.workers(engine->workers());
+    st.queue_capacity(static_cast<int32_t>(engine->queue_capacity()));
+    st.queue_depth(static_cast<int32_t>(engine->queue_depth()));
+    st.in_flight(engine->in_flight());
+    st.received(engine->metrics().received_count());
+    st.shutting_down(engine->stopping());
+    for (int op = 0; op < wire::operation_count; ++op) {
+      const auto o = static_cast<contimo_msgs::Operation>(op);
+      for (int c = 0; c < wire::code_count; ++c) {
+        const uint64_t n = engine->metrics().count(op, c);
+        if (n == 0) continue;
+        contimo_msgs::OpCount oc;
+        oc.op(wire::to_string(o));
+        oc.status(static_cast<int32_t>(wire::all_codes[c]));
+        oc.count(n);
+        st.counts().push_back(oc);
+      }
+      const LatencySummary l = engine->metrics().latency(op);
+      if (l.samples == 0) continue;
+      contimo_msgs::OpLatency ol;
+      ol.op(wire::to_string(o));
+      ol.samples(l.samples);
+      ol.p50_us(l.p50_us);
+      ol.p90_us(l.p90_us);
+      ol.p99_us(l.p99_us);
+      ol.max_us(l.max_us);
+      st.latency().push_back(ol);
+    }
+    return st;
+  }
+
+  void log_stats(const contimo_msgs::ServiceStatus& st) const {
+    uint64_t replies = 0, errors = 0;
+    for (const auto& c : st.counts()) {
+      replies += c.count();
+      if (c.status() >= 100) errors += c.count();
+    }
+    std::string lat;
+    for (const auto& l : st.latency())
+      lat += fmt::format(" {}_p50={:.0f}us {}_p99={:.0f}us", l.op(), l.p50_us(), l.op(), l.p99_us());
+    spdlog::info("stats: received={} replied={} service_errors={} queue={}/{} in_flight={} warm_cache={} "
+                 "write_errors={}{}",
+                 st.received(), replies, errors, st.queue_depth(), st.queue_capacity(), st.in_flight(),
+                 engine->warm_cache().size(), write_errors.load(), lat);
+  }
+
+  void status_loop() {
+    auto next_log = Clock::now() + config.stats_log_period;
+    std::unique_lock<std::mutex> lock(status_mutex);
+    for (;;) {
+      lock.unlock();
+      contimo_msgs::ServiceStatus st = snapshot();
+      if (!status_writer->write(&st)) spdlog::error("cannot publish the status sample");
+      engine->warm_cache().expire();
+      if (config.stats_log_period.count() > 0 && Clock::now() >= next_log) {
+        log_stats(st);
+        next_log += config.stats_log_period;
+      }
+      lock.lock();
+      if (status_cv.wait_for(lock, config.status_period, [this] { return status_quit; })) break;
+    }
+    lock.unlock();
+    contimo_msgs::ServiceStatus st = snapshot();  // the last value says the daemon is going away
+    st.shutting_down(true);
+    status_writer->write(&st);
+    log_stats(st);
+  }
+};
+
+DdsService::DdsService(DaemonConfig config) : config_(std::move(config)) {
+  if (config_.instance_id.empty()) {
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    config_.instance_id = std::string(host) + "-" + std::to_string(getpid());
+  }
+  impl_ = std::make_unique<Impl>(config_);
+}
+
+DdsService::~DdsService() { stop(); }
+
+void DdsService::start() { impl_->start(); }
+
+void DdsService::stop() {
+  if (impl_) impl_->stop();
+}
+
+Engine& DdsService::engine() { return *impl_->engine; }
+
+}  // namespace contimo::service

@@ -1,0 +1,47 @@
+#pragma once
+//! contimod's DDS side: participant, request/reply/status endpoints around the Engine.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "contimo_service/engine.hpp"
+
+namespace contimo::service {
+
+struct DaemonConfig {
+  int domain = 0;
+  std::string profile;  //!< XML profile file; empty: the loopback profile; "none": Fast DDS defaults
+  EngineConfig engine;
+  std::chrono::milliseconds status_period{1000};
+  std::chrono::seconds stats_log_period{10};
+  std::string instance_id;  //!< empty: host-pid
+};
+
+//! Owns every DDS entity; created in dependency order, deleted in reverse. Throws std::runtime_error
+//! when an entity cannot be created.
+class DdsService {
+ public:
+  explicit DdsService(DaemonConfig config);
+  ~DdsService();
+  DdsService(const DdsService&) = delete;
+  DdsService& operator=(const DdsService&) = delete;
+
+  //! Starts the workers and the status publisher; requests are served from here on.
+  void start();
+  //! Stops admitting, drains, then tears every entity down. Idempotent.
+  void stop();
+  const std::string& instance_id() const { return config_.instance_id; }
+  Engine& engine();
+
+ private:
+  struct Impl;
+  DaemonConfig config_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace contimo::service

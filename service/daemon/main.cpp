@@ -1,0 +1,94 @@
+// contimod: the contimo motion service daemon.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+#include <pthread.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "dds_service.hpp"
+
+namespace {
+
+void setup_logging(const std::string& level, const std::string& format) {
+  auto logger = spdlog::stderr_color_mt("contimod");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(level));
+  if (format == "json")
+    spdlog::set_pattern(R"({"time":"%Y-%m-%dT%H:%M:%S.%f%z","level":"%l","pid":%P,"msg":"%v"})");
+  else
+    spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ contimod[%P] %v");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"contimod: the contimo motion service (IK/FK for parallel continuum robots over DDS).\n"
+               "Options may also come from a TOML/INI file given with --config (same names as the flags)."};
+  app.set_config("--config", "", "Configuration file (TOML or INI; keys are the long option names)");
+  contimo::service::DaemonConfig c;
+  std::string log_level = "info", log_format = "text";
+  double deadline_ms = 1000, idle_s = 300, test_delay_us = 0;
+  int stats_s = 10;
+  app.add_option("--domain", c.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--profile", c.profile,
+                 "Fast DDS XML profile (default: the loopback profile; 'none': Fast DDS defaults)");
+  app.add_option("--robot-dir", c.engine.robot_dir, "Directory of robot files (default: the shipped robots)");
+  app.add_option("--workers", c.engine.workers, "Solver threads (0: one per core)")
+      ->capture_default_str()->check(CLI::Range(0, 256));
+  app.add_option("--queue", c.engine.queue_capacity, "Admission queue capacity; beyond it: overloaded")
+      ->capture_default_str()->check(CLI::Range(1, 1000000));
+  app.add_option("--deadline-ms", deadline_ms, "Default deadline of a request without one [ms]")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--warm-cache", c.engine.warm_cache_capacity, "Warm-start cache entries (client, robot, model)")
+      ->capture_default_str();
+  app.add_option("--warm-cache-idle-s", idle_s, "Drop a warm-start entry idle this long [s]")->capture_default_str();
+  app.add_option("--instance-id", c.instance_id, "Name on the status topic (default: host-pid)");
+  app.add_option("--stats-s", stats_s, "Log a stats line every N seconds (0: never)")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
+      ->capture_default_str()->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  app.add_option("--log-format", log_format, "text or json")->capture_default_str()
+      ->check(CLI::IsMember({"text", "json"}));
+  app.add_option("--test-solve-delay-us", test_delay_us, "Tests only: sleep this long in every solve")
+      ->group("");  // hidden
+  CLI11_PARSE(app, argc, argv);
+
+  setup_logging(log_level, log_format);
+  c.engine.default_deadline = std::chrono::microseconds(static_cast<int64_t>(deadline_ms * 1000.0));
+  c.engine.warm_cache_idle = std::chrono::milliseconds(static_cast<int64_t>(idle_s * 1000.0));
+  c.engine.test_solve_delay = std::chrono::microseconds(static_cast<int64_t>(test_delay_us));
+  c.stats_log_period = std::chrono::seconds(stats_s);
+
+  // Signals are taken synchronously by this thread; every other thread (DDS, workers) inherits the mask.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  std::unique_ptr<contimo::service::DdsService> service;
+  try {
+    service = std::make_unique<contimo::service::DdsService>(c);
+    service->start();
+  } catch (const std::exception& e) {
+    spdlog::critical("cannot start: {}", e.what());
+    return 1;
+  }
+  std::string robots;
+  for (const auto& r : service->engine().robots()) robots += (robots.empty() ? "" : ",") + r;
+  spdlog::info("started: instance={} version={} domain={} profile={} robots=[{}] workers={} queue={} "
+               "deadline={}ms warm_cache={}",
+               service->instance_id(), CONTIMO_VERSION, c.domain, c.profile.empty() ? "loopback" : c.profile,
+               robots, service->engine().workers(), c.engine.queue_capacity, deadline_ms,
+               c.engine.warm_cache_capacity);
+  std::cout << "contimod ready" << std::endl;  // one line for scripts that wait for start-up
+
+  int sig = 0;
+  sigwait(&signals, &sig);
+  spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
+  const auto t0 = std::chrono::steady_clock::now();
+  service->stop();
+  service.reset();
+  spdlog::info("stopped in {:.0f} ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}

@@ -1,0 +1,67 @@
+#pragma once
+//! The one seam between the IDL types and the solver types: status codes, request decoding with
+//! validation, Solution <-> Reply. Used by the daemon and by every client.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "contimo.h"
+#include "contimo/types.hpp"
+
+namespace contimo::wire {
+
+//! Every status a reply (or a client call) can have. 0..4 mirror contimo::Status; 100+ are the service's.
+enum class Code : int32_t {
+  ok = 0,
+  unreachable = 1,
+  limit_violation = 2,
+  not_converged = 3,
+  invalid_request = 4,
+  overloaded = 100,
+  deadline_exceeded = 101,
+  shutting_down = 102,
+  internal = 103,
+  timeout = 104,  //!< client-side only: no reply within the timeout; never on the wire
+};
+
+const char* to_string(Code c);
+//! The code of a solver status (same number).
+inline Code to_code(Status s) { return static_cast<Code>(static_cast<int32_t>(s)); }
+//! Every code, for reports.
+inline constexpr Code all_codes[] = {Code::ok, Code::unreachable, Code::limit_violation, Code::not_converged,
+                                     Code::invalid_request, Code::overloaded, Code::deadline_exceeded,
+                                     Code::shutting_down, Code::internal, Code::timeout};
+inline constexpr int code_count = 10;
+//! Dense index 0..code_count-1 of a code (for counters); code_count-1 for unknown numbers too (never happens).
+int code_index(int32_t code);
+
+const char* to_string(contimo_msgs::Operation op);
+//! "ping", "ik", "fk", "describe" -> operation; nullopt otherwise.
+std::optional<contimo_msgs::Operation> parse_operation(const std::string& name);
+inline constexpr int operation_count = 4;
+
+//! Limits checked before any solve.
+inline constexpr std::size_t max_id_length = 128;
+inline constexpr std::size_t max_robot_name_length = 128;
+inline constexpr std::size_t vector_length = 3;
+
+//! Checks the fields every operation shares (ids, operation, model, robot name length, sizes, NaN).
+//! Returns the reason when the request is invalid. Does not look up the robot.
+std::optional<std::string> validate(const contimo_msgs::Request& r);
+
+//! IDL -> solver. Call validate() first; these only convert.
+IkRequest to_ik(const contimo_msgs::Request& r);
+FkRequest to_fk(const contimo_msgs::Request& r);
+
+//! Solver -> IDL (request side, for clients).
+void fill_ik(const IkRequest& in, contimo_msgs::Request& out);
+void fill_fk(const FkRequest& in, contimo_msgs::Request& out);
+
+//! Solution -> reply fields (status, message and every result field). Leaves ids, op and timing alone.
+void fill_reply(const Solution& s, contimo_msgs::Reply& out);
+//! Reply -> Solution (inverse of fill_reply; the status is clamped to the solver's range,
+//! service statuses become invalid_request with the reply's message).
+Solution to_solution(const contimo_msgs::Reply& r);
+
+}  // namespace contimo::wire

@@ -1,0 +1,75 @@
+#include "contimo_wire/qos.hpp"
+
+namespace contimo::wire {
+namespace {
+
+using namespace eprosima::fastdds::dds;
+constexpr int32_t depth = 2048;
+
+template <class Qos>
+void request_reply(Qos& q) {
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = VOLATILE_DURABILITY_QOS;
+  q.history().kind = KEEP_LAST_HISTORY_QOS;
+  q.history().depth = depth;
+  q.resource_limits().max_samples = depth;
+  q.resource_limits().max_instances = 1;
+  q.resource_limits().max_samples_per_instance = depth;
+  q.resource_limits().allocated_samples = 64;
+  // Strings make the types unbounded: let the payload pool grow instead of preallocating the maximum.
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  q.data_sharing().off();
+}
+
+template <class Qos>
+void status(Qos& q) {
+  q.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.history().kind = KEEP_LAST_HISTORY_QOS;
+  q.history().depth = 1;
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  q.data_sharing().off();
+}
+
+}  // namespace
+
+DataWriterQos request_writer_qos() {
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
+  request_reply(q);
+  q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
+  return q;
+}
+DataReaderQos request_reader_qos() {
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;
+  request_reply(q);
+  return q;
+}
+DataWriterQos reply_writer_qos() {
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
+  request_reply(q);
+  q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
+  // Writer-side content filtering: one filter per matched client reader.
+  q.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 1024, 8);
+  return q;
+}
+DataReaderQos reply_reader_qos() {
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;
+  request_reply(q);
+  return q;
+}
+DataWriterQos status_writer_qos() {
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
+  status(q);
+  return q;
+}
+DataReaderQos status_reader_qos() {
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;
+  status(q);
+  q.resource_limits().max_instances = 64;
+  q.resource_limits().max_samples = 64;
+  q.resource_limits().max_samples_per_instance = 1;
+  return q;
+}
+
+}  // namespace contimo::wire

@@ -1,0 +1,198 @@
+#include "contimo_wire/wire.hpp"
+
+#include <cmath>
+
+namespace contimo::wire {
+namespace {
+
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
+
+template <std::size_t N>
+void put(const Vec3& v, std::array<double, N>& out) {
+  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v(i);
+}
+template <std::size_t N>
+Vec3 get(const std::array<double, N>& a) {
+  return Vec3(a[0], a[1], a[2]);
+}
+void put(const Mat3& m, std::array<double, 9>& out) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = m(r, c);
+}
+Mat3 get(const std::array<double, 9>& a) {
+  Mat3 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = a[static_cast<std::size_t>(3 * r + c)];
+  return m;
+}
+
+}  // namespace
+
+const char* to_string(Code c) {
+  switch (c) {
+    case Code::ok: return "ok";
+    case Code::unreachable: return "unreachable";
+    case Code::limit_violation: return "limit_violation";
+    case Code::not_converged: return "not_converged";
+    case Code::invalid_request: return "invalid_request";
+    case Code::overloaded: return "overloaded";
+    case Code::deadline_exceeded: return "deadline_exceeded";
+    case Code::shutting_down: return "shutting_down";
+    case Code::internal: return "internal";
+    case Code::timeout: return "timeout";
+  }
+  return "unknown";
+}
+
+int code_index(int32_t code) {
+  for (int i = 0; i < code_count; ++i)
+    if (static_cast<int32_t>(all_codes[i]) == code) return i;
+  return code_count - 1;
+}
+
+const char* to_string(contimo_msgs::Operation op) {
+  switch (op) {
+    case contimo_msgs::OP_PING: return "ping";
+    case contimo_msgs::OP_IK: return "ik";
+    case contimo_msgs::OP_FK: return "fk";
+    case contimo_msgs::OP_DESCRIBE: return "describe";
+  }
+  return "unknown";
+}
+
+std::optional<contimo_msgs::Operation> parse_operation(const std::string& name) {
+  for (auto op : {contimo_msgs::OP_PING, contimo_msgs::OP_IK, contimo_msgs::OP_FK, contimo_msgs::OP_DESCRIBE})
+    if (name == to_string(op)) return op;
+  return std::nullopt;
+}
+
+std::optional<std::string> validate(const contimo_msgs::Request& r) {
+  if (r.client_id().empty()) return "client_id is empty";
+  if (r.client_id().size() > max_id_length)
+    return "client_id is longer than " + std::to_string(max_id_length) + " characters";
+  const auto op = static_cast<uint32_t>(r.op());
+  if (op > static_cast<uint32_t>(contimo_msgs::OP_DESCRIBE)) return "unknown operation " + std::to_string(op);
+  if (r.op() == contimo_msgs::OP_PING) return std::nullopt;
+  if (r.robot().size() > max_robot_name_length)
+    return "robot name is longer than " + std::to_string(max_robot_name_length) + " characters";
+  if (r.op() == contimo_msgs::OP_DESCRIBE) return std::nullopt;
+  const char* name = to_string(r.op());
+  if (r.robot().empty()) return std::string(name) + ": robot is empty";
+  if (r.model() == contimo_msgs::MODEL_KINETOSTATIC)
+    return std::string(name) + ": the kinetostatic model is not available yet; use constant_curvature";
+  if (r.model() != contimo_msgs::MODEL_CONSTANT_CURVATURE)
+    return std::string(name) + ": unknown model " + std::to_string(static_cast<uint32_t>(r.model()));
+  if (r.input().size() != vector_length)
+    return std::string(name) + ": input has " + std::to_string(r.input().size()) + " values, expected 3";
+  if (!r.seed().empty() && r.seed().size() != vector_length)
+    return std::string(name) + ": seed has " + std::to_string(r.seed().size()) + " values, expected 0 or 3";
+  if (!all_finite(r.input())) return std::string(name) + ": input has a NaN or infinite component";
+  if (!all_finite(r.seed())) return std::string(name) + ": seed has a NaN or infinite component";
+  if (r.op() == contimo_msgs::OP_IK && r.input_kind() != 0)
+    return "ik: input_kind must be 0 (the target pose)";
+  if (r.op() == contimo_msgs::OP_FK && r.input_kind() != 0 && r.input_kind() != 1)
+    return "fk: input_kind " + std::to_string(r.input_kind()) + " is neither 0 (actuation) nor 1 (curvature)";
+  return std::nullopt;
+}
+
+IkRequest to_ik(const contimo_msgs::Request& r) {
+  IkRequest q;
+  q.target = vec3(r.input());
+  if (r.seed().size() == vector_length) q.seed = vec3(r.seed());
+  return q;
+}
+
+FkRequest to_fk(const contimo_msgs::Request& r) {
+  FkRequest q;
+  q.input = vec3(r.input());
+  q.kind = r.input_kind() == 1 ? FkInput::curvature : FkInput::actuation;
+  if (r.seed().size() == vector_length) q.seed = vec3(r.seed());
+  return q;
+}
+
+void fill_ik(const IkRequest& in, contimo_msgs::Request& out) {
+  out.op(contimo_msgs::OP_IK);
+  out.input_kind(0);
+  out.input({in.target(0), in.target(1), in.target(2)});
+  if (in.seed) out.seed({(*in.seed)(0), (*in.seed)(1), (*in.seed)(2)});
+  else out.seed().clear();
+}
+
+void fill_fk(const FkRequest& in, contimo_msgs::Request& out) {
+  out.op(contimo_msgs::OP_FK);
+  out.input_kind(static_cast<int32_t>(in.kind));
+  out.input({in.input(0), in.input(1), in.input(2)});
+  if (in.seed) out.seed({(*in.seed)(0), (*in.seed)(1), (*in.seed)(2)});
+  else out.seed().clear();
+}
+
+void fill_reply(const Solution& s, contimo_msgs::Reply& out) {
+  out.status(static_cast<int32_t>(s.status));
+  out.message(s.message);
+  out.robot_type(static_cast<int32_t>(s.robot));
+  put(s.pose, out.pose());
+  put(s.actuation, out.actuation());
+  put(s.bending_angle, out.bending_angle());
+  put(s.bending_plane, out.bending_plane());
+  put(s.curvature, out.curvature());
+  for (std::size_t i = 0; i < 6; ++i) out.passive_angles()[i] = s.passive_angles[i];
+  put(s.jacobian, out.jacobian());
+  put(s.a, out.a());
+  put(s.b, out.b());
+  out.inverse_condition_a(s.singularity.inverse_condition_a);
+  out.min_b(s.singularity.min_b);
+  out.det_a_sign(s.singularity.det_a_sign);
+  out.det_b_sign(s.singularity.det_b_sign);
+  out.near_singular(s.singularity.near_singular);
+  for (std::size_t i = 0; i < 3; ++i) out.roots_per_chain()[i] = s.roots_per_chain[i];
+  out.iterations(s.iterations);
+  out.residual(s.residual);
+  out.limit_kind(static_cast<int32_t>(s.limit.kind));
+  out.limit_chain(s.limit.chain);
+  out.limit_value(s.limit.value);
+  out.limit_lower(s.limit.lower);
+  out.limit_upper(s.limit.upper);
+  out.seed_source(static_cast<int32_t>(s.seed_source));
+}
+
+Solution to_solution(const contimo_msgs::Reply& r) {
+  Solution s;
+  const int32_t st = r.status();
+  s.status = st >= 0 && st <= 4 ? static_cast<Status>(st) : Status::invalid_request;
+  s.message = r.message();
+  s.robot = r.robot_type() == 1 ? RobotType::planar : RobotType::cdr;
+  s.pose = get(r.pose());
+  s.actuation = get(r.actuation());
+  s.bending_angle = get(r.bending_angle());
+  s.bending_plane = get(r.bending_plane());
+  s.curvature = get(r.curvature());
+  for (std::size_t i = 0; i < 6; ++i) s.passive_angles[i] = r.passive_angles()[i];
+  s.jacobian = get(r.jacobian());
+  s.a = get(r.a());
+  s.b = get(r.b());
+  s.singularity.inverse_condition_a = r.inverse_condition_a();
+  s.singularity.min_b = r.min_b();
+  s.singularity.det_a_sign = r.det_a_sign();
+  s.singularity.det_b_sign = r.det_b_sign();
+  s.singularity.near_singular = r.near_singular();
+  for (std::size_t i = 0; i < 3; ++i) s.roots_per_chain[i] = r.roots_per_chain()[i];
+  s.iterations = r.iterations();
+  s.residual = r.residual();
+  const int32_t lk = r.limit_kind();
+  s.limit.kind = lk >= 0 && lk <= 3 ? static_cast<LimitKind>(lk) : LimitKind::none;
+  s.limit.chain = r.limit_chain();
+  s.limit.value = r.limit_value();
+  s.limit.lower = r.limit_lower();
+  s.limit.upper = r.limit_upper();
+  const int32_t ss = r.seed_source();
+  s.seed_source = ss >= 0 && ss <= 2 ? static_cast<SeedSource>(ss) : SeedSource::default_seed;
+  return s;
+}
+
+}  // namespace contimo::wire
