@@ -44,4 +44,33 @@ inline double dsinc_over_t(double t) {
   return (t * std::cos(t) - std::sin(t)) / (t2 * t);
 }
 
+//! Everything a constant-curvature segment needs at angle t, from one sin/cos evaluation.
+struct Terms {
+  double s, c;                 // sin t, cos t
+  double sinc, dsinc;          // sin(t)/t and its derivative
+  double versinc, dversinc;    // (1 - cos t)/t and its derivative
+};
+
+inline Terms terms(double t) {
+  Terms r;
+  r.s = std::sin(t);
+  r.c = std::cos(t);
+  const double t2 = t * t;
+  if (std::abs(t) < 0.05) {
+    // Series: the closed forms below lose digits to cancellation for small t.
+    r.sinc = 1.0 + t2 * (-1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (-1.0 / 5040.0 + t2 / 362880.0)));
+    r.dsinc = t * (-1.0 / 3.0 + t2 * (1.0 / 30.0 + t2 * (-1.0 / 840.0 + t2 / 45360.0)));
+    r.versinc = t * (0.5 + t2 * (-1.0 / 24.0 + t2 * (1.0 / 720.0 + t2 * (-1.0 / 40320.0 + t2 / 3628800.0))));
+    r.dversinc = 0.5 + t2 * (-1.0 / 8.0 + t2 * (1.0 / 144.0 + t2 * (-1.0 / 5760.0 + t2 / 403200.0)));
+  } else {
+    // 1 - cos t as 2 sin^2(t/2) would cost another sine; for |t| >= 0.05 the absolute error of 1 - c is ~1e-16.
+    const double vers = 1.0 - r.c;
+    r.sinc = r.s / t;
+    r.dsinc = (t * r.c - r.s) / t2;
+    r.versinc = vers / t;
+    r.dversinc = (t * r.s - vers) / t2;
+  }
+  return r;
+}
+
 }  // namespace contimo::arc

@@ -29,6 +29,7 @@ CdrModel::CdrModel(RobotDescription description)
     : RobotModel(std::move(description)), p_(this->description().cdr()) {
   const double ca = std::cos(p_.inclination);
   sin_alpha_ = std::sin(p_.inclination);
+  inv_sin_alpha_ = 1.0 / sin_alpha_;
   for (int i = 0; i < 3; ++i) {
     Chain& ch = chains_[static_cast<std::size_t>(i)];
     const double b = p_.azimuth[static_cast<std::size_t>(i)];
@@ -41,22 +42,22 @@ CdrModel::CdrModel(RobotDescription description)
     Reach r = reach(kPi * k / kGrid);
     grid_rho_[static_cast<std::size_t>(k)] = r.rho;
     grid_h_[static_cast<std::size_t>(k)] = r.h;
+    grid_rho2_[static_cast<std::size_t>(k)] = r.rho * r.rho;
   }
 }
 
 CdrModel::Reach CdrModel::reach(double t) const {
   const double L = p_.joint_length, D = p_.tube_length;
-  const double s = std::sin(t), c = std::cos(t);
-  return {2 * L * arc::versinc(t) + D * s, 2 * L * arc::sinc(t) + D * c, 2 * L * arc::dversinc(t) + D * c,
-          2 * L * arc::dsinc(t) - D * s};
+  const arc::Terms a = arc::terms(t);
+  return {2 * L * a.versinc + D * a.s, 2 * L * a.sinc + D * a.c, 2 * L * a.dversinc + D * a.c, 2 * L * a.dsinc - D * a.s};
 }
 
 double CdrModel::chain_residual(const Vec3& c, const Chain& ch, double theta, double* derivative) const {
   // The slider height fixes q for a given theta: q sin(alpha) = c_z + h(theta).
   Reach r = reach(theta);
-  const double q = (c.z() + r.h) / sin_alpha_;
+  const double q = (c.z() + r.h) * inv_sin_alpha_;
   const Eigen::Vector2d d = c.head<2>() - q * ch.u.head<2>();
-  if (derivative) *derivative = -2.0 * d.dot(ch.u.head<2>()) * r.dh / sin_alpha_ - 2.0 * r.rho * r.drho;
+  if (derivative) *derivative = -2.0 * d.dot(ch.u.head<2>()) * r.dh * inv_sin_alpha_ - 2.0 * r.rho * r.drho;
   return d.squaredNorm() - r.rho * r.rho;
 }
 
@@ -64,12 +65,15 @@ int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>
                           const double* q_seed) const {
   const Chain& ch = chains_[static_cast<std::size_t>(i)];
   const Eigen::Vector2d uxy = ch.u.head<2>();
-  // Grid values are arithmetic only (rho and h precomputed); the refinement evaluates the trigonometry.
-  auto grid_f = [&](int k) {
-    const double q = (c.z() + grid_h_[static_cast<std::size_t>(k)]) / sin_alpha_;
-    const double rho = grid_rho_[static_cast<std::size_t>(k)];
-    return (c.head<2>() - q * uxy).squaredNorm() - rho * rho;
-  };
+  // Grid values are arithmetic only (h and rho^2 precomputed), computed in one vectorisable pass:
+  // F_k = |c_xy - q_k u_xy|^2 - rho_k^2 with q_k = (c_z + h_k) / sin(alpha).
+  const double c2 = c.head<2>().squaredNorm(), cu = -2.0 * c.head<2>().dot(uxy), u2 = uxy.squaredNorm();
+  std::array<double, kGrid + 1> values;
+  for (std::size_t k = 0; k <= kGrid; ++k) {
+    const double q = (c.z() + grid_h_[k]) * inv_sin_alpha_;
+    values[k] = c2 + q * (cu + q * u2) - grid_rho2_[k];
+  }
+  auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
   auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
   std::array<double, kMaxRoots> thetas;
   int n = 0;

@@ -50,8 +50,8 @@ class CdrModel final : public RobotModel {
   static constexpr int kGrid = 128;  // samples of [0, pi] for bracketing IK roots
   const CdrParams& p_;
   std::array<Chain, 3> chains_;
-  double sin_alpha_;
-  std::array<double, kGrid + 1> grid_rho_{}, grid_h_{};
+  double sin_alpha_, inv_sin_alpha_;
+  std::array<double, kGrid + 1> grid_rho_{}, grid_h_{}, grid_rho2_{};
 };
 
 }  // namespace contimo

@@ -43,16 +43,23 @@ PlanarModel::PlanarModel(RobotDescription description)
     c.rot = rotation(p_.chain_orientation[i]);
     c.platform = p_.platform_radius * Vec2(std::cos(p_.platform_angle[i]), std::sin(p_.platform_angle[i]));
   }
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k <= kGrid; ++k)
-      grid_m_[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = joint_m(i, grid_theta(k, kGrid));
+  for (int i = 0; i < 3; ++i) {
+    Grid& g = grid_[static_cast<std::size_t>(i)];
+    for (std::size_t k = 0; k <= kGrid; ++k) {
+      const Vec2 m = joint_m(i, grid_theta(static_cast<int>(k), kGrid));
+      g.x[k] = m.x();
+      g.y[k] = m.y();
+      g.norm2[k] = m.squaredNorm();
+    }
+  }
 }
 
 Vec2 PlanarModel::joint_m(int i, double t, Vec2* dm) const {
   const Chain& c = chains_[static_cast<std::size_t>(i)];
-  const double lc = p_.segment_length, le = p_.tip_extension, s = std::sin(t), co = std::cos(t);
-  if (dm) *dm = c.rot * Vec2(lc * arc::dversinc(t) + le * co, lc * arc::dsinc(t) - le * s);
-  return c.base + c.rot * Vec2(lc * arc::versinc(t) + le * s, lc * arc::sinc(t) + le * co);
+  const double lc = p_.segment_length, le = p_.tip_extension;
+  const arc::Terms a = arc::terms(t);
+  if (dm) *dm = c.rot * Vec2(lc * a.dversinc + le * a.c, lc * a.dsinc - le * a.s);
+  return c.base + c.rot * Vec2(lc * a.versinc + le * a.s, lc * a.sinc + le * a.c);
 }
 
 Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
@@ -65,8 +72,12 @@ Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
 int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations,
                              const double* theta_seed) const {
   const double l2 = p_.link_length * p_.link_length;
-  const auto& grid = grid_m_[static_cast<std::size_t>(i)];
-  auto grid_f = [&](int k) { return (p - grid[static_cast<std::size_t>(k)]).squaredNorm() - l2; };
+  // F_k = |p - M_k|^2 - l^2 = |p|^2 - 2 p.M_k + |M_k|^2 - l^2, in one vectorisable pass over the grid.
+  const auto& g = grid_[static_cast<std::size_t>(i)];
+  const double base = p.squaredNorm() - l2, px = -2.0 * p.x(), py = -2.0 * p.y();
+  std::array<double, kGrid + 1> values;
+  for (std::size_t k = 0; k <= kGrid; ++k) values[k] = base + px * g.x[k] + py * g.y[k] + g.norm2[k];
+  auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
   auto f = [&](double t, double* df) {
     Vec2 dm;
     const Vec2 m = joint_m(i, t, &dm);

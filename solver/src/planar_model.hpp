@@ -47,7 +47,10 @@ class PlanarModel final : public RobotModel {
   const PlanarParams& p_;
   ActuatorMap map_;
   std::array<Chain, 3> chains_;
-  std::array<std::array<Vec2, kGrid + 1>, 3> grid_m_;
+  struct Grid {  // M_i on the theta grid, structure of arrays so the scan vectorises
+    std::array<double, kGrid + 1> x, y, norm2;
+  };
+  std::array<Grid, 3> grid_;
 };
 
 }  // namespace contimo
