@@ -44,6 +44,43 @@ inline double dsinc_over_t(double t) {
   return (t * std::cos(t) - std::sin(t)) / (t2 * t);
 }
 
+//! sin and cos from a table of 512 points on [-pi, pi] and Taylor series of the offset (|d| <= pi/512):
+//! accurate to about an ulp, several times cheaper than libm's sincos, which dominated the IK's cost.
+//! Outside [-pi, pi] it falls back to libm.
+class SinCosTable {
+ public:
+  static constexpr int kPoints = 512;
+  SinCosTable() {
+    for (int k = 0; k <= kPoints; ++k) {
+      const double t = -kPi + 2.0 * kPi * k / kPoints;
+      sin_[k] = std::sin(t);
+      cos_[k] = std::cos(t);
+    }
+  }
+  void operator()(double t, double& s, double& c) const {
+    if (!(t >= -kPi && t <= kPi)) {
+      s = std::sin(t);
+      c = std::cos(t);
+      return;
+    }
+    const int k = static_cast<int>((t + kPi) * (kPoints / (2.0 * kPi)) + 0.5);
+    const double d = t - (-kPi + 2.0 * kPi * k / kPoints), d2 = d * d;
+    const double sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0))));
+    const double cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 / 40320.0)));
+    s = sin_[k] * cd + cos_[k] * sd;
+    c = cos_[k] * cd - sin_[k] * sd;
+  }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  double sin_[kPoints + 1], cos_[kPoints + 1];
+};
+
+inline void sincos(double t, double& s, double& c) {
+  static const SinCosTable table;
+  table(t, s, c);
+}
+
 //! Everything a constant-curvature segment needs at angle t, from one sin/cos evaluation.
 struct Terms {
   double s, c;                 // sin t, cos t
@@ -53,8 +90,7 @@ struct Terms {
 
 inline Terms terms(double t) {
   Terms r;
-  r.s = std::sin(t);
-  r.c = std::cos(t);
+  sincos(t, r.s, r.c);
   const double t2 = t * t;
   if (std::abs(t) < 0.05) {
     // Series: the closed forms below lose digits to cancellation for small t.

@@ -47,7 +47,7 @@ class CdrModel final : public RobotModel {
   // Fills A, B, J and the singularity measures from pose, actuation, bending angles and planes.
   void finish(Solution& out) const;
 
-  static constexpr int kGrid = 128;  // samples of [0, pi] for bracketing IK roots
+  static constexpr int kGrid = 64;  // samples of [0, pi] for bracketing IK roots
   const CdrParams& p_;
   std::array<Chain, 3> chains_;
   double sin_alpha_, inv_sin_alpha_;

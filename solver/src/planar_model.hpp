@@ -43,7 +43,7 @@ class PlanarModel final : public RobotModel {
   // Fills passive angles, A, B, J, singularity and residual from pose and bending angles.
   void finish(Solution& out) const;
 
-  static constexpr int kGrid = 192;  // samples of [-pi, pi] for bracketing IK roots
+  static constexpr int kGrid = 96;  // samples of [-pi, pi] for bracketing IK roots
   const PlanarParams& p_;
   ActuatorMap map_;
   std::array<Chain, 3> chains_;

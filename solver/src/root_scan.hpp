@@ -24,8 +24,11 @@ double refine_root(F&& f, double lo, double hi, double f_lo, double f_hi, int* i
       hi = t;
     }
     double next = t - ft / df;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - t) < 1e-15) return next;
+    if (!(next > lo && next < hi)) {
+      next = 0.5 * (lo + hi);
+    } else if (std::abs(next - t) < 1e-9) {
+      return next;  // quadratic convergence: this Newton step leaves an error of order 1e-18
+    }
     t = next;
   }
   return t;
@@ -65,7 +68,7 @@ int scan_roots(double t0, double t1, int cells, Grid&& grid, F&& f, double* root
         double tm = 0.5 * (a + b), fm = g1;
         if ((da < 0.0) != (db < 0.0)) {
           int side = 0;
-          for (int it = 0; it < 40 && b - a > 1e-14; ++it) {
+          for (int it = 0; it < 40 && b - a > 1e-7; ++it) {  // the value at the extremum is then exact to ~f'' 1e-14
             tm = (a * db - b * da) / (db - da);
             double dm = 0.0;
             fm = f(tm, &dm);
