@@ -87,12 +87,7 @@ TEST_F(Cdr, CurvatureInputIsRefused) {
 TEST_F(Cdr, SerialSingularityMeasureVanishesAtTheWorkspaceBoundary) {
   // Walk outwards until a chain loses its roots; at the last reachable point two roots merge and B is singular.
   const Vec3 inside(0.0, 0.0, -0.2), dir = Vec3(1.0, 0.3, -0.2).normalized();
-  double lo = 0.0, hi = 1.0;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (ik(inside + mid * dir).status == Status::unreachable ? hi : lo) = mid;
-  }
-  const Solution edge = ik(inside + lo * dir);
+  const Solution edge = ik(test::workspace_edge(*model, inside, dir, 1.0));
   ASSERT_NE(edge.status, Status::unreachable);
   EXPECT_LT(edge.singularity.min_b, 1e-4);
   EXPECT_TRUE(edge.singularity.near_singular);

@@ -131,12 +131,7 @@ TEST_F(Planar, BendingBeyondItsRangeIsALimitViolation) {
 
 TEST_F(Planar, SerialSingularityMeasureVanishesAtTheWorkspaceBoundary) {
   const Vec3 inside(0.0, 0.0, 0.0), dir = Vec3(0.8, 0.6, 0.0);
-  double lo = 0.0, hi = 0.5;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (ik(inside + mid * dir).status == Status::unreachable ? hi : lo) = mid;
-  }
-  const Solution edge = ik(inside + lo * dir);
+  const Solution edge = ik(test::workspace_edge(*model, inside, dir, 0.5));
   ASSERT_NE(edge.status, Status::unreachable);
   EXPECT_LT(edge.singularity.min_b, 1e-4);
   EXPECT_TRUE(edge.singularity.near_singular);

@@ -40,6 +40,17 @@ inline Vec3 random_actuation(const RobotModel& m, std::mt19937_64& rng) {
   return Vec3(u(rng), u(rng), u(rng));
 }
 
+//! The last pose along `inside + s dir`, s in [0, s_max], where IK still finds a root (bisection to 1e-18 m):
+//! a point of the workspace boundary, where two roots of a chain merge.
+inline Vec3 workspace_edge(const RobotModel& m, const Vec3& inside, const Vec3& dir, double s_max) {
+  double lo = 0.0, hi = s_max;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (m.ik(IkRequest{inside + mid * dir, std::nullopt}).status == Status::unreachable ? hi : lo) = mid;
+  }
+  return inside + lo * dir;
+}
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
