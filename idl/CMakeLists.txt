@@ -13,7 +13,8 @@ add_custom_command(
          ${CONTIMO_GEN_DIR}/contimoTypeObject.h
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CONTIMO_GEN_DIR}
   COMMAND ${FASTDDSGEN} -replace -cs -typeobject -d ${CONTIMO_GEN_DIR} ${CONTIMO_IDL}
-  DEPENDS ${CONTIMO_IDL}
+  COMMAND ${CMAKE_COMMAND} -DFILE=${CONTIMO_GEN_DIR}/contimo.cxx -P ${CMAKE_CURRENT_SOURCE_DIR}/strip_type_registration.cmake
+  DEPENDS ${CONTIMO_IDL} ${CMAKE_CURRENT_SOURCE_DIR}/strip_type_registration.cmake
   COMMENT "fastddsgen contimo.idl"
   VERBATIM)
 

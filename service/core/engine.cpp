@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "contimo_idl/type_objects.hpp"
+
 namespace contimo::service {
 namespace {
 
@@ -20,6 +22,7 @@ std::string known_robots(const RobotRegistry& r) {
 
 Engine::Engine(EngineConfig config, ReplySink& sink)
     : config_(std::move(config)), sink_(sink), cache_(config_.warm_cache_capacity, config_.warm_cache_idle) {
+  idl::register_type_objects();  // once, before any worker thread exists
   const std::string dir = config_.robot_dir.empty() ? default_robot_dir() : config_.robot_dir;
   shared_ = RobotRegistry::load_directory(dir);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

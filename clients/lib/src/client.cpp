@@ -80,6 +80,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     Clock::time_point sent;
     Clock::time_point deadline;
     eprosima::fastrtps::rtps::SampleIdentity identity;
+    bool probe = false;  // a handshake ping: not counted as sent, lost or late
   };
 
   ClientOptions options;
@@ -198,7 +199,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       }
       auto it = pending.find(reply.request_id());
       if (it == pending.end()) {
-        ++counters.late;
+        ++counters.late;  // (or a handshake ping answered after its timeout)
         continue;
       }
       if (!(info.related_sample_identity == it->second.identity)) {
@@ -215,7 +216,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
         res.solve_time_us = reply.solve_time_us();
       }
       res.description = std::move(reply.description());
-      ++counters.replies;
+      if (!it->second.probe) ++counters.replies;
       it->second.promise.set_value(std::move(res));
       pending.erase(it);
     }
@@ -229,7 +230,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       for (auto it = pending.begin(); it != pending.end();) {
         if (now >= it->second.deadline) {
           it->second.promise.set_value(immediate(Code::timeout, "no reply within the timeout"));
-          ++counters.lost;
+          if (!it->second.probe) ++counters.lost;
           it = pending.erase(it);
         } else {
           ++it;
@@ -262,7 +263,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       o.timeout = std::min(Millis(250), std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
       contimo_msgs::Request ping;
       ping.op(contimo_msgs::OP_PING);
-      Result r = send(std::move(ping), o).get();
+      Result r = send(std::move(ping), o, true).get();
       if (r.code != Code::timeout) {
         std::lock_guard<std::mutex> lock(match_mutex);
         is_ready = true;
@@ -271,7 +272,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     }
   }
 
-  std::future<Result> send(contimo_msgs::Request request, const CallOptions& o) {
+  std::future<Result> send(contimo_msgs::Request request, const CallOptions& o, bool probe = false) {
     request.client_id(options.client_id);
     request.warm_start(o.warm_start);
     request.model(o.model);
@@ -284,6 +285,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     Pending& p = pending[id];
     p.sent = sent;
     p.deadline = sent + o.timeout;
+    p.probe = probe;
     std::future<Result> f = p.promise.get_future();
     eprosima::fastrtps::rtps::WriteParams params;
     bool written = false;
@@ -298,7 +300,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       return f;
     }
     p.identity = params.sample_identity();
-    ++counters.sent;
+    if (!probe) ++counters.sent;
     return f;
   }
 

@@ -1,0 +1,325 @@
+// contimo-load: latency and throughput of contimod under load, against the transport floor (ping).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo_client/client.hpp"
+
+namespace {
+
+using namespace contimo;
+using Clock = std::chrono::steady_clock;
+using client::Code;
+
+struct Options {
+  int clients = 4;
+  uint64_t requests = 100000;
+  double duration_s = 60;
+  double rate = 0;  // per client [1/s]; 0: closed loop
+  std::string mix = "ik=4,ping=1";
+  std::string robot = "cdr";
+  int timeout_ms = 2000;
+  int warmup = 200;
+  int domain = 0;
+  std::string profile;
+  bool json = false, warm_start = true;
+  uint64_t seed = 1;
+  int daemon_pid = 0;
+};
+
+struct Op {
+  std::string name;
+  contimo_msgs::Operation op;
+  double weight;
+};
+
+struct Inputs {
+  std::vector<Vec3> targets;    // reachable poses (FK of random actuations)
+  std::vector<Vec3> actuation;  // the actuations that reach them
+};
+
+Inputs make_inputs(const std::string& robot, uint64_t seed) {
+  const RobotRegistry reg = RobotRegistry::load_directory(default_robot_dir());
+  const RobotModel* m = reg.find(robot);
+  if (!m) throw std::runtime_error("unknown robot '" + robot + "' in the local robot files");
+  double lo = 0, hi = 0;
+  if (m->type() == RobotType::cdr) {
+    lo = m->description().cdr().q_min;
+    hi = m->description().cdr().q_max;
+  } else {
+    lo = m->description().planar().actuator.min;
+    hi = m->description().planar().actuator.max;
+  }
+  std::mt19937_64 rng(seed);
+  const double pad = 0.2 * (hi - lo);
+  std::uniform_real_distribution<double> u(lo + pad, hi - pad);
+  Inputs in;
+  for (int tries = 0; tries < 20000 && in.targets.size() < 512; ++tries) {
+    FkRequest fk;
+    fk.input = Vec3(u(rng), u(rng), u(rng));
+    const Solution s = m->fk(fk);
+    if (s.status != Status::ok) continue;
+    IkRequest ik;
+    ik.target = s.pose;
+    if (m->ik(ik).status != Status::ok) continue;
+    in.targets.push_back(s.pose);
+    in.actuation.push_back(fk.input);
+  }
+  if (in.targets.empty()) throw std::runtime_error("found no reachable pose for '" + robot + "'");
+  return in;
+}
+
+std::vector<Op> parse_mix(const std::string& text) {
+  std::vector<Op> ops;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    const std::string name = item.substr(0, eq);
+    const double w = eq == std::string::npos ? 1.0 : std::stod(item.substr(eq + 1));
+    auto op = wire::parse_operation(name);
+    if (!op) throw CLI::ValidationError("--mix", "unknown operation '" + name + "'");
+    if (w > 0) ops.push_back({name, *op, w});
+  }
+  if (ops.empty()) throw CLI::ValidationError("--mix", "no operation with a positive weight");
+  return ops;
+}
+
+long rss_kb(int pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+double pct(const std::vector<double>& v, double p) {
+  if (v.empty()) return 0.0;
+  const double rank = std::ceil(p * static_cast<double>(v.size()));
+  const std::size_t i = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+struct PerOp {
+  std::vector<double> latency_us;  // replies only (not timeouts)
+  std::map<Code, uint64_t> codes;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"contimo-load: N clients against contimod; latency percentiles, throughput, lost and misrouted\n"
+               "replies, and each operation's latency relative to ping (the transport floor) in the same run."};
+  Options o;
+  app.add_option("--clients", o.clients, "Concurrent clients (threads, one DDS participant each)")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--requests", o.requests, "Total requests over all clients (after warm-up)")->capture_default_str();
+  app.add_option("--duration", o.duration_s, "Stop after this many seconds at the latest")
+      ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--rate", o.rate, "Requests per second per client (0: closed loop, as fast as replies come)")
+      ->capture_default_str();
+  app.add_option("--mix", o.mix, "Operation weights, e.g. ik=4,fk=1,ping=1")->capture_default_str();
+  app.add_option("--robot", o.robot, "Robot for ik/fk/describe")->capture_default_str();
+  app.add_option("--timeout-ms", o.timeout_ms, "A request with no reply by then is lost")->capture_default_str();
+  app.add_option("--warmup", o.warmup, "Requests per client before measuring")->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str();
+  app.add_option("--profile", o.profile, "Fast DDS XML profile (default: the loopback profile)");
+  app.add_option("--seed", o.seed, "Random seed of the inputs and the operation mix")->capture_default_str();
+  app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
+  app.add_flag("!--no-warm-start", o.warm_start, "Ask the daemon not to seed from the last solution");
+  app.add_flag("--json", o.json, "One JSON object instead of a table");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<Op> ops;
+  Inputs inputs;
+  try {
+    ops = parse_mix(o.mix);
+    inputs = make_inputs(o.robot, o.seed);
+  } catch (const std::exception& e) {
+    std::cerr << "contimo-load: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<double> cumulative;
+  double total_w = 0;
+  for (const Op& op : ops) cumulative.push_back(total_w += op.weight);
+
+  std::vector<std::unique_ptr<client::Client>> clients;
+  try {
+    for (int i = 0; i < o.clients; ++i)
+      clients.push_back(std::make_unique<client::Client>(client::ClientOptions{o.domain, o.profile, ""}));
+    for (auto& c : clients)
+      if (!c->wait_for_service(client::Millis(10000))) throw std::runtime_error("contimod not found within 10 s");
+  } catch (const std::exception& e) {
+    std::cerr << "contimo-load: " << e.what() << "\n";
+    return 2;
+  }
+
+  client::CallOptions call;
+  call.timeout = client::Millis(o.timeout_ms);
+  call.warm_start = o.warm_start;
+  std::atomic<uint64_t> issued{0};
+  std::atomic<int> warmed{0};
+  std::vector<std::vector<PerOp>> results(static_cast<std::size_t>(o.clients), std::vector<PerOp>(ops.size()));
+  std::atomic<bool> go{false};
+  Clock::time_point t_start, t_end;
+  long rss_start = 0, rss_peak = 0;
+
+  auto one = [&](client::Client& c, const Op& op, std::size_t k) {
+    switch (op.op) {
+      case contimo_msgs::OP_IK: {
+        IkRequest r;
+        r.target = inputs.targets[k];
+        return c.ik(o.robot, r, call);
+      }
+      case contimo_msgs::OP_FK: {
+        FkRequest r;
+        r.input = inputs.actuation[k];
+        return c.fk(o.robot, r, call);
+      }
+      case contimo_msgs::OP_DESCRIBE: return c.describe(o.robot, call);
+      default: return c.ping(call);
+    }
+  };
+
+  std::vector<std::thread> threads;
+  for (int i = 0; i < o.clients; ++i) {
+    threads.emplace_back([&, i] {
+      client::Client& c = *clients[static_cast<std::size_t>(i)];
+      std::mt19937_64 rng(o.seed * 1000003u + static_cast<uint64_t>(i));
+      std::uniform_real_distribution<double> pick(0.0, total_w);
+      std::uniform_int_distribution<std::size_t> input(0, inputs.targets.size() - 1);
+      auto choose = [&] {
+        const double x = pick(rng);
+        return static_cast<std::size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), x) - cumulative.begin());
+      };
+      for (int w = 0; w < o.warmup; ++w) one(c, ops[std::min(choose(), ops.size() - 1)], input(rng));
+      warmed.fetch_add(1);
+      while (!go.load()) std::this_thread::yield();
+      auto& mine = results[static_cast<std::size_t>(i)];
+      const auto stop_at = t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s));
+      auto next = Clock::now();
+      const auto period = o.rate > 0 ? std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.rate))
+                                     : Clock::duration::zero();
+      while (issued.fetch_add(1) < o.requests && Clock::now() < stop_at) {
+        if (o.rate > 0) {
+          std::this_thread::sleep_until(next);
+          next += period;
+        }
+        const std::size_t which = std::min(choose(), ops.size() - 1);
+        const client::Result r = one(c, ops[which], input(rng));
+        PerOp& p = mine[which];
+        ++p.codes[r.code];
+        if (r.code != Code::timeout) p.latency_us.push_back(r.round_trip_us);
+      }
+    });
+  }
+  while (warmed.load() < o.clients) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (o.daemon_pid > 0) rss_start = rss_peak = rss_kb(o.daemon_pid);
+  t_start = Clock::now();
+  go.store(true);
+  std::atomic<bool> done{false};
+  std::thread sampler([&] {
+    while (!done.load() && o.daemon_pid > 0) {
+      rss_peak = std::max(rss_peak, rss_kb(o.daemon_pid));
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  });
+  for (auto& t : threads) t.join();
+  t_end = Clock::now();
+  done.store(true);
+  sampler.join();
+  const long rss_end = o.daemon_pid > 0 ? rss_kb(o.daemon_pid) : 0;
+  const double elapsed = std::chrono::duration<double>(t_end - t_start).count();
+
+  uint64_t lost = 0, misrouted = 0, late = 0;
+  for (auto& c : clients) {
+    const client::Counters k = c->counters();
+    misrouted += k.misrouted;
+    late += k.late;
+  }
+  nlohmann::json report;
+  report["clients"] = o.clients;
+  report["mix"] = o.mix;
+  report["robot"] = o.robot;
+  report["mode"] = o.rate > 0 ? "rate" : "closed_loop";
+  report["elapsed_s"] = elapsed;
+  double ping_p50 = 0;
+  uint64_t total = 0;
+  std::vector<std::pair<std::string, nlohmann::json>> per_op;
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    PerOp merged;
+    for (auto& r : results) {
+      merged.latency_us.insert(merged.latency_us.end(), r[k].latency_us.begin(), r[k].latency_us.end());
+      for (auto& [code, n] : r[k].codes) merged.codes[code] += n;
+    }
+    std::sort(merged.latency_us.begin(), merged.latency_us.end());
+    nlohmann::json j;
+    uint64_t n = 0;
+    nlohmann::json codes = nlohmann::json::object();
+    for (auto& [code, cnt] : merged.codes) {
+      codes[wire::to_string(code)] = cnt;
+      n += cnt;
+      if (code == Code::timeout) lost += cnt;
+    }
+    total += n;
+    j["requests"] = n;
+    j["statuses"] = codes;
+    j["per_s"] = static_cast<double>(n) / elapsed;
+    j["p50_us"] = pct(merged.latency_us, 0.5);
+    j["p90_us"] = pct(merged.latency_us, 0.9);
+    j["p99_us"] = pct(merged.latency_us, 0.99);
+    j["p999_us"] = pct(merged.latency_us, 0.999);
+    j["max_us"] = merged.latency_us.empty() ? 0.0 : merged.latency_us.back();
+    if (ops[k].op == contimo_msgs::OP_PING) ping_p50 = j["p50_us"];
+    per_op.emplace_back(ops[k].name, j);
+  }
+  for (auto& [name, j] : per_op) {
+    if (ping_p50 > 0) j["p50_vs_ping"] = j["p50_us"].get<double>() / ping_p50;
+    report["operations"][name] = j;
+  }
+  report["requests"] = total;
+  report["per_s"] = static_cast<double>(total) / elapsed;
+  report["lost"] = lost;
+  report["misrouted"] = misrouted;
+  report["late"] = late;
+  if (o.daemon_pid > 0) {
+    report["daemon_rss_kb"] = {{"start", rss_start}, {"end", rss_end}, {"peak", rss_peak},
+                               {"change_percent", rss_start > 0 ? 100.0 * static_cast<double>(rss_end - rss_start) /
+                                                                       static_cast<double>(rss_start) : 0.0}};
+  }
+
+  if (o.json) {
+    std::cout << report.dump() << std::endl;
+  } else {
+    std::printf("contimo-load: %d clients, %s, mix %s, robot %s: %llu requests in %.2f s (%.0f/s)\n", o.clients,
+                o.rate > 0 ? "fixed rate" : "closed loop", o.mix.c_str(), o.robot.c_str(),
+                static_cast<unsigned long long>(total), elapsed, static_cast<double>(total) / elapsed);
+    std::printf("%-9s %9s %9s %9s %9s %9s %9s %9s %8s  statuses\n", "op", "requests", "per s", "p50 us", "p90 us",
+                "p99 us", "p99.9 us", "max us", "vs ping");
+    for (auto& [name, j] : per_op) {
+      std::string codes;
+      for (auto& [c, n] : j["statuses"].items()) codes += c + "=" + std::to_string(n.get<uint64_t>()) + " ";
+      std::printf("%-9s %9llu %9.0f %9.0f %9.0f %9.0f %9.0f %9.0f %8s  %s\n", name.c_str(),
+                  static_cast<unsigned long long>(j["requests"].get<uint64_t>()), j["per_s"].get<double>(),
+                  j["p50_us"].get<double>(), j["p90_us"].get<double>(), j["p99_us"].get<double>(),
+                  j["p999_us"].get<double>(), j["max_us"].get<double>(),
+                  j.contains("p50_vs_ping") ? (std::to_string(j["p50_vs_ping"].get<double>()).substr(0, 5) + "x").c_str() : "-",
+                  codes.c_str());
+    }
+    std::printf("lost %llu, misrouted %llu, late %llu\n", static_cast<unsigned long long>(lost),
+                static_cast<unsigned long long>(misrouted), static_cast<unsigned long long>(late));
+    if (o.daemon_pid > 0)
+      std::printf("daemon RSS: %ld kB at start, %ld kB at end (%+.1f %%), peak %ld kB\n", rss_start, rss_end,
+                  report["daemon_rss_kb"]["change_percent"].get<double>(), rss_peak);
+  }
+  return lost == 0 && misrouted == 0 ? 0 : 1;
+}

@@ -1,0 +1,232 @@
+// End to end: real contimod and client processes on loopback (one DDS domain per test).
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <thread>
+#include <dirent.h>
+#include <set>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "contimo_client/client.hpp"
+
+namespace {
+
+using namespace contimo;
+using client::Code;
+using Clock = std::chrono::steady_clock;
+
+//! A child process, killed (SIGKILL) at the end of the test if still running.
+class Process {
+ public:
+  explicit Process(std::vector<std::string> args) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+  }
+  ~Process() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  void signal(int s) { kill(pid_, s); }
+  //! Exit status, or -1 if still running after the timeout (then it is left to the destructor).
+  int wait(std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    for (;;) {
+      int st = 0;
+      const pid_t r = waitpid(pid_, &st, WNOHANG);
+      if (r == pid_) {
+        pid_ = -1;
+        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      }
+      if (Clock::now() > end) return -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "warn"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+client::ClientOptions on(int domain) { return client::ClientOptions{domain, "", ""}; }
+
+std::set<std::string> shm_files() {
+  std::set<std::string> s;
+  if (DIR* d = opendir("/dev/shm")) {
+    while (dirent* e = readdir(d))
+      if (std::string(e->d_name).rfind("fastrtps_", 0) == 0 || std::string(e->d_name).rfind("sem.fastrtps_", 0) == 0)
+        s.insert(e->d_name);
+    closedir(d);
+  }
+  return s;
+}
+
+const Vec3 cdr_target(0.075, 0.0, -0.175);
+
+TEST(ServiceE2E, SeveralClientProcessesGetOnlyTheirOwnCorrectReplies) {
+  const int domain = 171;
+  Process daemon(daemon_args(domain));
+  client::Client probe(on(domain));
+  ASSERT_TRUE(probe.wait_for_service(client::Millis(10000)));
+  std::vector<std::unique_ptr<Process>> clients;
+  for (int i = 0; i < 3; ++i)
+    clients.push_back(std::make_unique<Process>(std::vector<std::string>{
+        CHECK_CLIENT_PATH, "--domain", std::to_string(domain), "--count", "150", "--seed", std::to_string(i + 1)}));
+  for (auto& c : clients) EXPECT_EQ(c->wait(std::chrono::seconds(60)), 0);
+}
+
+TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
+  const int domain = 172;
+  Process daemon(daemon_args(domain));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<contimo_msgs::Request> bad(6);
+  for (auto& r : bad) {
+    r.op(contimo_msgs::OP_IK);
+    r.robot("cdr");
+    r.input({0.075, 0.0, -0.175});
+  }
+  bad[0].input({nan, 0, 0});
+  bad[1].input({1, 2});
+  bad[2].input(std::vector<double>(16, 0.0));  // the IDL bound, still the wrong size
+  bad[3].robot("no-such-robot");
+  bad[4].op(static_cast<contimo_msgs::Operation>(99));
+  bad[5].seed({0.1, std::numeric_limits<double>::infinity(), 0.1});
+  for (auto& r : bad) {
+    const client::Result res = c.send_async(r).get();
+    EXPECT_EQ(res.code, Code::invalid_request) << res.message;
+    EXPECT_FALSE(res.message.empty());
+  }
+  contimo_msgs::Request over = bad[0];
+  over.input(std::vector<double>(1000, 0.0));  // beyond the IDL bound: refused before it leaves the client
+  EXPECT_EQ(c.send_async(over).get().code, Code::invalid_request);
+  EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
+  EXPECT_EQ(c.counters().lost, 0u);
+}
+
+TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
+  const int domain = 173;
+  Process daemon(daemon_args(domain));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+  {
+    Process flood({CHECK_CLIENT_PATH, "--domain", std::to_string(domain), "--count", "1000000", "--flood"});
+    // Kill it once it is sending: the daemon has received its requests.
+    const auto end = Clock::now() + std::chrono::seconds(10);
+    uint64_t before = 0;
+    while (Clock::now() < end) {
+      auto st = c.status(client::Millis(1500));
+      if (!st.empty() && (before = st[0].received()) > 500) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_GT(before, 500u);
+    flood.signal(SIGKILL);
+    flood.wait(std::chrono::seconds(5));
+  }
+  client::CallOptions call;
+  call.warm_start = false;
+  for (int i = 0; i < 300; ++i) ASSERT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}, call).code, Code::ok);
+  EXPECT_EQ(c.counters().lost, 0u);
+  EXPECT_EQ(c.counters().misrouted, 0u);
+  EXPECT_EQ(daemon.wait(std::chrono::milliseconds(0)), -1) << "the daemon must still run";
+}
+
+TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory) {
+  const int domain = 174;
+  const auto shm_before = shm_files();
+  {
+    Process daemon(daemon_args(domain));
+    {
+      client::Client c(on(domain));
+      ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+      ASSERT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
+      // Requests in flight when the signal comes are answered (solved or shutting_down), not dropped.
+      std::vector<std::future<client::Result>> inflight;
+      for (int i = 0; i < 50; ++i) inflight.push_back(c.ik_async("cdr", IkRequest{cdr_target, std::nullopt}));
+      const auto t0 = Clock::now();
+      daemon.signal(SIGTERM);
+      EXPECT_EQ(daemon.wait(std::chrono::seconds(2)), 0);
+      EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+      for (auto& f : inflight) {
+        const Code k = f.get().code;
+        EXPECT_TRUE(k == Code::ok || k == Code::shutting_down || k == Code::timeout) << wire::to_string(k);
+      }
+    }
+  }
+  std::vector<std::string> leftovers;
+  for (const auto& f : shm_files())
+    if (!shm_before.count(f)) leftovers.push_back(f);
+  EXPECT_TRUE(leftovers.empty()) << leftovers.size() << " new files in /dev/shm, e.g. " << leftovers.front();
+}
+
+TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
+  const int domain = 177;
+  client::Client c(on(domain));
+  {
+    Process daemon(daemon_args(domain));
+    ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+    ASSERT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
+    daemon.signal(SIGTERM);
+    ASSERT_EQ(daemon.wait(std::chrono::seconds(2)), 0);
+  }
+  Process daemon(daemon_args(domain));
+  client::CallOptions call;
+  call.timeout = client::Millis(10000);  // covers rediscovery
+  EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}, call).code, Code::ok);
+  EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
+}
+
+TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
+  const int domain = 175;
+  Process daemon(daemon_args(domain, {"--workers", "1", "--queue", "4", "--test-solve-delay-us", "20000"}));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+  std::vector<std::future<client::Result>> burst;
+  client::CallOptions call;
+  call.timeout = client::Millis(5000);
+  for (int i = 0; i < 40; ++i) burst.push_back(c.ik_async("cdr", IkRequest{cdr_target, std::nullopt}, call));
+  int ok = 0, overloaded = 0, other = 0;
+  for (auto& f : burst) {
+    const Code k = f.get().code;
+    ok += k == Code::ok;
+    overloaded += k == Code::overloaded;
+    other += k != Code::ok && k != Code::overloaded;
+  }
+  EXPECT_GE(overloaded, 20);
+  EXPECT_GE(ok, 4);
+  EXPECT_EQ(other, 0);
+  EXPECT_EQ(c.counters().lost, 0u);
+}
+
+TEST(ServiceE2E, ALateJoiningReaderGetsTheStatusAtOnce) {
+  const int domain = 176;
+  Process daemon(daemon_args(domain));
+  {
+    client::Client c(on(domain));
+    ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
+  }
+  client::Client late(on(domain));
+  const auto t0 = Clock::now();
+  auto st = late.status(client::Millis(5000));
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_LT(Clock::now() - t0, std::chrono::milliseconds(1000));  // not a wait for the next period
+  EXPECT_EQ(st[0].robots().size(), 2u);
+  EXPECT_GT(st[0].workers(), 0);
+}
+
+}  // namespace

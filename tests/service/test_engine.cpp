@@ -1,0 +1,238 @@
+// The request path without DDS: a recording sink stands in for the reply writer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <condition_variable>
+#include <limits>
+#include <mutex>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo_service/engine.hpp"
+
+namespace contimo::service {
+namespace {
+
+using wire::Code;
+
+class RecordingSink : public ReplySink {
+ public:
+  void send(const Route&, contimo_msgs::Reply& reply) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    replies_.push_back(reply);
+    cv_.notify_all();
+  }
+  //! Waits (bounded) for n replies in total.
+  std::vector<contimo_msgs::Reply> wait(std::size_t n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::seconds(5), [&] { return replies_.size() >= n; });
+    return replies_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<contimo_msgs::Reply> replies_;
+};
+
+contimo_msgs::Request ik_request(uint64_t id, Vec3 target, const std::string& robot = "cdr") {
+  contimo_msgs::Request r;
+  r.client_id("test-client");
+  r.request_id(id);
+  r.robot(robot);
+  r.warm_start(false);
+  wire::fill_ik(IkRequest{target, std::nullopt}, r);
+  return r;
+}
+
+const Vec3 cdr_target(0.075, 0.0, -0.175);
+
+Code code(const contimo_msgs::Reply& r) { return static_cast<Code>(r.status()); }
+
+TEST(Engine, PingIsAnsweredAtOnceWithoutWorkers) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  contimo_msgs::Request r;
+  r.client_id("c");
+  r.request_id(7);
+  r.op(contimo_msgs::OP_PING);
+  e.submit(std::move(r), Route());
+  auto replies = sink.wait(1);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(code(replies[0]), Code::ok);
+  EXPECT_EQ(replies[0].request_id(), 7u);
+  EXPECT_EQ(replies[0].client_id(), "c");
+}
+
+TEST(Engine, IkMatchesTheInProcessSolverAndCarriesEveryField) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  e.start();
+  e.submit(ik_request(1, cdr_target), Route());
+  auto replies = sink.wait(1);
+  ASSERT_EQ(replies.size(), 1u);
+  const Solution got = wire::to_solution(replies[0]);
+  const RobotRegistry reg = RobotRegistry::load_directory(default_robot_dir());
+  const Solution want = reg.find("cdr")->ik(IkRequest{cdr_target, std::nullopt});
+  EXPECT_EQ(got.status, want.status);
+  EXPECT_EQ(got.actuation, want.actuation);
+  EXPECT_EQ(got.jacobian, want.jacobian);
+  EXPECT_EQ(got.b, want.b);
+  EXPECT_EQ(got.iterations, want.iterations);
+  EXPECT_EQ(got.roots_per_chain, want.roots_per_chain);
+  EXPECT_EQ(got.singularity.min_b, want.singularity.min_b);
+  EXPECT_EQ(got.seed_source, SeedSource::default_seed);
+  EXPECT_GT(replies[0].solve_time_us(), 0.0);
+}
+
+TEST(Engine, InvalidRequestsAreRejectedWithAMessage) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  e.start();
+  std::vector<contimo_msgs::Request> bad;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  bad.push_back(ik_request(1, Vec3(nan, 0, 0)));
+  bad.push_back(ik_request(2, Vec3(std::numeric_limits<double>::infinity(), 0, 0)));
+  bad.push_back(ik_request(3, cdr_target));
+  bad.back().input().resize(2);
+  bad.push_back(ik_request(4, cdr_target));
+  bad.back().input().resize(16, 0.0);
+  bad.push_back(ik_request(5, cdr_target));
+  bad.back().seed({1.0});
+  bad.push_back(ik_request(6, cdr_target));
+  bad.back().client_id("");
+  bad.push_back(ik_request(7, cdr_target, "no-such-robot"));
+  bad.push_back(ik_request(8, cdr_target, ""));
+  bad.push_back(ik_request(9, cdr_target));
+  bad.back().model(contimo_msgs::MODEL_KINETOSTATIC);
+  bad.push_back(ik_request(10, cdr_target));
+  bad.back().op(static_cast<contimo_msgs::Operation>(77));
+  bad.push_back(ik_request(11, cdr_target));
+  bad.back().client_id(std::string(1000, 'x'));
+  bad.push_back(ik_request(12, cdr_target));
+  bad.back().seed({0.3, nan, 0.3});
+  const std::size_t n = bad.size();
+  for (auto& r : bad) e.submit(std::move(r), Route());
+  auto replies = sink.wait(n);
+  ASSERT_EQ(replies.size(), n);
+  for (const auto& r : replies) {
+    EXPECT_EQ(code(r), Code::invalid_request) << r.request_id() << " " << r.message();
+    EXPECT_FALSE(r.message().empty()) << r.request_id();
+  }
+  e.submit(ik_request(99, cdr_target), Route());  // still serving
+  replies = sink.wait(n + 1);
+  ASSERT_EQ(replies.size(), n + 1);
+  EXPECT_EQ(code(replies.back()), Code::ok);
+}
+
+TEST(Engine, OverCapacityIsOverloadedAtOnce) {
+  RecordingSink sink;
+  EngineConfig c;
+  c.workers = 1;
+  c.queue_capacity = 2;
+  c.test_solve_delay = std::chrono::milliseconds(50);
+  Engine e(c, sink);
+  e.start();
+  for (uint64_t i = 0; i < 10; ++i) e.submit(ik_request(i, cdr_target), Route());
+  // At most one in the worker plus two queued: at least seven answered overloaded without waiting.
+  auto early = sink.wait(7);
+  ASSERT_GE(early.size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) EXPECT_EQ(code(early[i]), Code::overloaded);
+  auto all = sink.wait(10);
+  ASSERT_EQ(all.size(), 10u);
+  int ok = 0;
+  for (const auto& r : all) ok += code(r) == Code::ok;
+  EXPECT_GE(ok, 2);
+}
+
+TEST(Engine, PastTheDeadlineIsDeadlineExceededNeverALateSuccess) {
+  RecordingSink sink;
+  EngineConfig c;
+  c.workers = 1;
+  c.test_solve_delay = std::chrono::milliseconds(30);
+  Engine e(c, sink);
+  e.start();
+  for (uint64_t i = 0; i < 4; ++i) {
+    auto r = ik_request(i, cdr_target);
+    r.deadline_ns(10'000'000);  // 10 ms, less than one solve
+    e.submit(std::move(r), Route());
+  }
+  auto all = sink.wait(4);
+  ASSERT_EQ(all.size(), 4u);
+  for (const auto& r : all) EXPECT_EQ(code(r), Code::deadline_exceeded) << r.message();
+}
+
+TEST(Engine, WarmStartSeedsFromTheClientsLastSolution) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  e.start();
+  auto first = ik_request(1, cdr_target);
+  first.warm_start(true);
+  e.submit(std::move(first), Route());
+  sink.wait(1);
+  auto second = ik_request(2, cdr_target);
+  second.warm_start(true);
+  e.submit(std::move(second), Route());
+  auto third = ik_request(3, cdr_target);  // warm start off
+  e.submit(std::move(third), Route());
+  auto fourth = ik_request(4, cdr_target);
+  fourth.warm_start(true);
+  fourth.seed({0.3, 0.3, 0.3});  // an explicit seed wins
+  e.submit(std::move(fourth), Route());
+  auto other = ik_request(5, cdr_target);  // another client has no cache yet
+  other.warm_start(true);
+  other.client_id("someone-else");
+  e.submit(std::move(other), Route());
+  auto all = sink.wait(5);
+  ASSERT_EQ(all.size(), 5u);
+  std::map<uint64_t, SeedSource> seed;
+  for (const auto& r : all) seed[r.request_id()] = wire::to_solution(r).seed_source;
+  EXPECT_EQ(seed[1], SeedSource::default_seed);
+  EXPECT_EQ(seed[2], SeedSource::client_cache);
+  EXPECT_EQ(seed[3], SeedSource::default_seed);
+  EXPECT_EQ(seed[4], SeedSource::request);
+  EXPECT_EQ(seed[5], SeedSource::default_seed);
+}
+
+TEST(Engine, AfterStopRequestsAreShuttingDown) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  e.start();
+  e.stop();
+  e.submit(ik_request(1, cdr_target), Route());
+  auto all = sink.wait(1);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(code(all[0]), Code::shutting_down);
+}
+
+TEST(Engine, DescribeCarriesTheDescriptionJson) {
+  RecordingSink sink;
+  Engine e(EngineConfig{}, sink);
+  contimo_msgs::Request r;
+  r.client_id("c");
+  r.op(contimo_msgs::OP_DESCRIBE);
+  r.robot("planar");
+  e.submit(std::move(r), Route());
+  auto all = sink.wait(1);
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(code(all[0]), Code::ok);
+  const RobotDescription d = parse_robot_description(all[0].description(), all[0].message());
+  EXPECT_EQ(d.name, "planar");
+  EXPECT_EQ(describe_json(d), describe_json(RobotRegistry::load_directory(default_robot_dir()).find("planar")->description()));
+}
+
+TEST(WarmCache, BoundedBySizeAndIdleTime) {
+  WarmCache c(2, std::chrono::milliseconds(100));
+  const auto t0 = WarmCache::Clock::now();
+  c.put("a", {}, t0);
+  c.put("b", {}, t0);
+  c.put("c", {}, t0);  // evicts a (least recently used)
+  EXPECT_FALSE(c.find("a", t0));
+  EXPECT_TRUE(c.find("b", t0));
+  EXPECT_EQ(c.size(), 2u);
+  EXPECT_FALSE(c.find("b", t0 + std::chrono::milliseconds(200)));  // idle too long
+  c.expire(t0 + std::chrono::milliseconds(200));
+  EXPECT_EQ(c.size(), 0u);
+}
+
+}  // namespace
+}  // namespace contimo::service
