@@ -51,6 +51,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   std::condition_variable status_cv;
   bool status_quit = false;
   std::atomic<uint64_t> write_errors{0};
+  std::mutex write_mutex;
 
   explicit Impl(DaemonConfig& c) : config(c) {
     engine = std::make_unique<Engine>(config.engine, *this);
@@ -112,10 +113,13 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     }
   }
 
-  // ReplySink: called from the intake (listener) and worker threads; DataWriter::write is thread-safe.
+  // ReplySink: called from the intake (listener) and worker threads. Fast DDS 2.9.1 evaluates the clients'
+  // content filters in write() with one shared DynamicData per filter, so concurrent writes on this writer
+  // crash (SIGSEGV in DynamicData::clear_all_values): writes are serialised.
   void send(const Route& route, contimo_msgs::Reply& reply) override {
     eprosima::fastrtps::rtps::WriteParams params;
     params.related_sample_identity(route);
+    std::lock_guard<std::mutex> lock(write_mutex);
     if (!reply_writer->write(&reply, params)) write_errors.fetch_add(1, std::memory_order_relaxed);
   }
 

@@ -48,9 +48,10 @@ DataWriterQos reply_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   request_reply(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
-  // Writer-side content filtering: one filter per matched client reader.
-  q.writer_resource_limits().reader_filters_allocation =
-      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 1024, 8);
+  // No writer-side content filtering: in Fast DDS 2.9.1 write() evaluating the readers' filters races with
+  // a client reader being removed (SIGSEGV in ReaderFilterCollection / DynamicData::clear_all_values when a
+  // client leaves under load). With 0 filter slots the clients' ContentFilteredTopic filters on the reader side.
+  q.writer_resource_limits().reader_filters_allocation = eprosima::fastrtps::ResourceLimitedContainerConfig(0, 0, 0);
   return q;
 }
 DataReaderQos reply_reader_qos() {

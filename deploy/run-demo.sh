@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The README's run command: start contimod on a private DDS domain (loopback profile), ask it a few
+# questions with `contimo`, then stop it with SIGTERM and check that it exits 0.
+# Usage: deploy/run-demo.sh [BUILD_DIR]   (default ./build)
+set -euo pipefail
+build=${1:-./build}
+here=$(cd "$(dirname "$0")" && pwd)
+contimod=$build/service/contimod
+contimo=$build/clients/contimo/contimo
+for exe in "$contimod" "$contimo"; do
+  [[ -x $exe ]] || { echo "run-demo: $exe not found (build with CONTIMO_BUILD_SERVICE=ON first)" >&2; exit 2; }
+done
+domain=${CONTIMO_DEMO_DOMAIN:-$(( 100 + $$ % 100 ))}
+export CONTIMO_PROFILE=${CONTIMO_PROFILE:-$here/profiles/loopback.xml}
+log=$(mktemp -t contimod-demo.XXXXXX.log)
+
+"$contimod" --domain "$domain" --log-level info >"$log" 2>&1 &
+daemon=$!
+cleanup() { if kill -0 "$daemon" 2>/dev/null; then kill -KILL "$daemon" 2>/dev/null || true; fi; }
+trap cleanup EXIT
+
+echo "== contimod (pid $daemon) on DDS domain $domain, profile $CONTIMO_PROFILE =="
+ok=0
+for _ in $(seq 1 20); do  # bounded: at most ~20 x 1 s
+  if "$contimo" ping --domain "$domain" --timeout 1 >/dev/null 2>&1; then ok=1; break; fi
+  kill -0 "$daemon" 2>/dev/null || break
+done
+if [[ $ok != 1 ]]; then echo "run-demo: contimod did not answer" >&2; cat "$log" >&2; exit 1; fi
+"$contimo" ping --domain "$domain"
+
+run() { echo "\$ contimo $*"; "$contimo" --domain "$domain" "$@"; echo; }
+run ik --robot cdr --position 0.075,0,-0.175
+run fk --robot cdr --actuation 0.3452424983441996,0.32161708600025807,0.32161708600025807
+run ik --robot planar --pose 0.05,0,0.17453292519943295 --json
+run fk --robot planar --curvature 1,2,3
+run status
+
+kill -TERM "$daemon"
+status=0
+wait "$daemon" || status=$?
+echo "== contimod exited with status $status =="
+sed -n '1,3p;$p' "$log"
+rm -f "$log"
+exit "$status"
