@@ -28,11 +28,11 @@ done
 if [[ $ok != 1 ]]; then echo "run-demo: contimod did not answer" >&2; cat "$log" >&2; exit 1; fi
 "$contimo" ping --domain "$domain"
 
-run() { echo "\$ contimo $*"; "$contimo" --domain "$domain" "$@"; echo; }
+run() { echo "\$ contimo $*"; "$contimo" --domain "$domain" --timeout 5 "$@"; echo; }
 run ik --robot cdr --position 0.075,0,-0.175
 run fk --robot cdr --actuation 0.3452424983441996,0.32161708600025807,0.32161708600025807
 run ik --robot planar --pose 0.05,0,0.17453292519943295 --json
-run fk --robot planar --curvature 1,2,3
+run fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939
 run status
 
 kill -TERM "$daemon"
