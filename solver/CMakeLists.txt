@@ -20,3 +20,10 @@ contimo_target_options(contimo_solver)
 add_library(contimo_solver_internal INTERFACE)
 target_include_directories(contimo_solver_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(contimo_solver_internal INTERFACE contimo_solver)
+
+# Feature libraries built on the core solver, each in its own folder (no DDS either).
+foreach(dir trajectory kinetostatic constrained)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
