@@ -9,6 +9,7 @@ const char* to_string(Status s) {
     case Status::limit_violation: return "limit_violation";
     case Status::not_converged: return "not_converged";
     case Status::invalid_request: return "invalid_request";
+    case Status::nearest_feasible: return "nearest_feasible";
   }
   return "unknown";
 }

@@ -23,6 +23,7 @@ enum class Status : int {
   limit_violation = 2,  //!< solutions exist only outside a limit; the nearest one is reported
   not_converged = 3,    //!< the iteration did not reach tolerance
   invalid_request = 4,  //!< NaN, infinity, wrong size, unknown robot or input kind
+  nearest_feasible = 5, //!< constrained IK: the target is not reachable within limits; the nearest feasible pose
 };
 
 //! Which limit a `limit_violation` refers to.
