@@ -338,6 +338,7 @@ void CdrModel::finish(Solution& out) const {
   out.b = b.asDiagonal();
   out.singularity = measure_singularity(a, b, description().solver.singularity_threshold);
   out.jacobian = jacobian_from_constraints(out.a, out.b, out.singularity.inverse_condition_a);
+  out.inverse_jacobian = inverse_jacobian_from_constraints(a, b, Vec3::Ones());
 }
 
 }  // namespace contimo

@@ -303,6 +303,7 @@ void PlanarModel::finish(Solution& out) const {
   out.b = b;
   out.singularity = measure_singularity(a_norm, b_norm, description().solver.singularity_threshold);
   out.jacobian = jacobian_from_constraints(a, b, out.singularity.inverse_condition_a) * dkappa.asDiagonal();
+  out.inverse_jacobian = inverse_jacobian_from_constraints(a, b.diagonal(), dkappa);
   out.residual = residual;
 }
 

@@ -28,4 +28,12 @@ inline Mat3 jacobian_from_constraints(const Mat3& a, const Mat3& b, double inver
   return -(a.inverse() * b);
 }
 
+//! d actuation / d pose = -D^-1 B^-1 A for diagonal B and actuator scale D (d kappa / d actuation; 1 for the
+//! CDR), or zero where B is numerically singular (the workspace boundary).
+inline Mat3 inverse_jacobian_from_constraints(const Mat3& a, const Vec3& b_diag, const Vec3& d_diag) {
+  const Vec3 bd = b_diag.cwiseProduct(d_diag);
+  if (!(bd.cwiseAbs().minCoeff() > 1e-300)) return Mat3::Zero();
+  return -(bd.cwiseInverse().asDiagonal() * a);
+}
+
 }  // namespace contimo

@@ -153,6 +153,7 @@ TEST_P(KinematicsProperty, JacobianMatchesFiniteDifferencesOfFk) {
     };
     Mat3 fd;
     for (int j = 0; j < 3; ++j) fd.col(j) = (4.0 * central(j, 5e-7) - central(j, 1e-6)) / 3.0;
+    EXPECT_LT((s.jacobian * s.inverse_jacobian - Mat3::Identity()).norm(), 1e-9);
     EXPECT_LT((fd - s.jacobian).norm(), 1e-5 * std::max(1.0, s.jacobian.norm()))
         << "q " << q.transpose() << "\nanalytic\n" << s.jacobian << "\nfinite differences\n" << fd;
     ++checked;

@@ -88,6 +88,7 @@ struct Solution {
   std::array<double, 6> passive_angles{};  //!< planar: joints M_1..M_3 then P_1..P_3 [rad]
 
   Mat3 jacobian = Mat3::Zero();  //!< d pose / d actuation
+  Mat3 inverse_jacobian = Mat3::Zero();  //!< d actuation / d pose; zero at a serial singularity (B singular)
   Mat3 a = Mat3::Zero();         //!< dh/dx (constraint matrix, pose)
   Mat3 b = Mat3::Zero();         //!< dh/d(actuation variable): CDR q, planar kappa (MODELS.md)
   Singularity singularity;
