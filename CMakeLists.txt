@@ -14,6 +14,7 @@ option(CONTIMO_TSAN "Build with ThreadSanitizer (service tests)" OFF)
 option(CONTIMO_BUILD_SERVICE "Build the DDS daemon and DDS clients (needs Fast DDS)" ON)
 option(CONTIMO_BUILD_TESTS "Build the tests" ON)
 option(CONTIMO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(CONTIMO_SKIP_FEATURES "" CACHE STRING "Feature folders to leave out, e.g. kinetostatic;constrained (developer builds)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ContimoTargetOptions)

@@ -23,7 +23,7 @@ target_link_libraries(contimo_solver_internal INTERFACE contimo_solver)
 
 # Feature libraries built on the core solver, each in its own folder (no DDS either).
 foreach(dir trajectory kinetostatic constrained)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST CONTIMO_SKIP_FEATURES)
     add_subdirectory(${dir})
   endif()
 endforeach()
