@@ -1,0 +1,62 @@
+#pragma once
+// The shooting problem of the CDR under load (internal). Unknowns X (18): per translator i the base force
+// (along e_i, along Z), base moment and plane azimuth delta_i (4i..4i+3), then q (12..14) and P (15..17).
+// Residuals R (15): per translator the tip tangent angle and (tip - attachment) / L (4i..4i+3), then the
+// platform force balance / (K_b / L^2) (12..14). IK frees q, FK frees P; each is a square 15 x 15 system.
+
+#include <memory>
+
+#include "contimo/kinetostatic.hpp"
+#include "contimo/robot_model.hpp"
+#include "lm.hpp"
+#include "rod.hpp"
+
+namespace contimo::kin {
+
+using Vec15 = Eigen::Matrix<double, 15, 1>;
+using Vec18 = Eigen::Matrix<double, 18, 1>;
+using Mat15 = Eigen::Matrix<double, 15, 15>;
+using Mat15x18 = Eigen::Matrix<double, 15, 18>;
+
+enum class Mode { ik, fk };
+
+//! Loads of one evaluation, already scaled by the load fraction.
+struct Loads {
+  Vec3 gravity = Vec3::Zero();  // [m/s^2], zero when gravity is off
+  Vec3 force = Vec3::Zero();    // external force plus the platform's weight [N]
+};
+
+}  // namespace contimo::kin
+
+namespace contimo {
+
+class KinetostaticSolver {
+ public:
+  KinetostaticSolver(const RobotDescription& description, const KinetostaticOptions& options);
+
+  KinetostaticResult solve(kin::Mode mode, const Vec3& given, const Load& load,
+                           const std::optional<ShootingState>& warm, bool sample_shapes) const;
+
+  double stiffness() const { return stiffness_; }
+  //! Residual and (optionally) the 15 x 18 Jacobian at X: exposed for the tests.
+  bool evaluate(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18* J) const;
+  kin::Loads loads(const Load& load, double fraction) const;
+
+ private:
+  template <class T, class Sample>
+  kin::RodState<T> shoot(int i, const T& n0x, const T& n0y, const T& m0, const T& delta, const Vec3& g, T& phi_tube,
+                         Sample&& sample) const;
+  bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, kin::Vec18& X, std::string& why) const;
+  kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu) const;
+  void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, bool sample_shapes, KinetostaticResult& out) const;
+
+  const CdrParams p_;
+  KinetostaticOptions options_;
+  kin::RodParams rod_;
+  double stiffness_, force_scale_, gravity_magnitude_;
+  Vec3 gravity_direction_;
+  std::array<Vec3, 3> u_, attach_;
+  std::unique_ptr<RobotModel> cc_;  // the constant-curvature model: cold seeds
+};
+
+}  // namespace contimo
