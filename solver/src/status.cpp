@@ -10,6 +10,7 @@ const char* to_string(Status s) {
     case Status::not_converged: return "not_converged";
     case Status::invalid_request: return "invalid_request";
     case Status::nearest_feasible: return "nearest_feasible";
+    case Status::singular: return "singular";
   }
   return "unknown";
 }

@@ -24,6 +24,7 @@ enum class Status : int {
   not_converged = 3,    //!< the iteration did not reach tolerance
   invalid_request = 4,  //!< NaN, infinity, wrong size, unknown robot or input kind
   nearest_feasible = 5, //!< constrained IK: the target is not reachable within limits; the nearest feasible pose
+  singular = 6,         //!< a trajectory passes through or too near a singularity
 };
 
 //! Which limit a `limit_violation` refers to.

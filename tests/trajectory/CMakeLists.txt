@@ -1,0 +1,5 @@
+add_executable(contimo_trajectory_tests test_trapezoid.cpp test_planner.cpp)
+target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory GTest::gmock GTest::gtest_main)
+target_compile_definitions(contimo_trajectory_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+contimo_target_options(contimo_trajectory_tests)
+gtest_discover_tests(contimo_trajectory_tests PROPERTIES LABELS "trajectory" DISCOVERY_TIMEOUT 30)
