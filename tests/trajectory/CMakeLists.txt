@@ -3,3 +3,13 @@ target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory GTest
 target_compile_definitions(contimo_trajectory_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_trajectory_tests)
 gtest_discover_tests(contimo_trajectory_tests PROPERTIES LABELS "trajectory" DISCOVERY_TIMEOUT 30)
+
+if(CONTIMO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(contimo_trajectory_bench bench_trajectory.cpp)
+  target_link_libraries(contimo_trajectory_bench PRIVATE contimo::trajectory benchmark::benchmark)
+  target_compile_definitions(contimo_trajectory_bench PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+  contimo_target_options(contimo_trajectory_bench)
+  add_test(NAME bench.trajectory_smoke COMMAND contimo_trajectory_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench.trajectory_smoke PROPERTIES LABELS "bench")
+endif()
