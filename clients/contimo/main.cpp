@@ -9,6 +9,9 @@
 #ifdef CONTIMO_WITH_DDS
 #include "dds_backend.hpp"
 #endif
+#ifdef CONTIMO_WITH_KINETOSTATIC
+#include "cmd_kinetostatic.hpp"
+#endif
 
 namespace {
 
@@ -102,6 +105,11 @@ int main(int argc, char** argv) {
   ik->add_option("--position", o.position, "x,y,z: CDR platform position [m]");
   ik->add_option("--pose", o.pose, "x,y,phi: planar platform pose [m, m, rad]");
   ik->add_option("--seed", o.seed, "a,b,c: seed actuation [m]; among several roots the nearest one is returned");
+#ifdef CONTIMO_WITH_KINETOSTATIC
+  cli::KinetostaticCli kin;  // --model, --load, --moment: the load-aware CDR model (cmd_kinetostatic.cpp)
+  cli::add_kinetostatic_options(*ik, kin);
+  cli::add_kinetostatic_options(*fk, kin);
+#endif
   auto* describe = app.add_subcommand("describe", "Print the robot's parameters (SI units)");
   auto* demo = app.add_subcommand("demo", "Solve IK and FK for both shipped robots and print the results");
   for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
@@ -117,6 +125,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+
+#ifdef CONTIMO_WITH_KINETOSTATIC
+  if (ik->parsed() || fk->parsed()) {
+    const cli::KinetostaticRun run{o.local, o.json, ik->parsed(), o.robot, o.robot_file, o.robot_dir,
+                                   ik->parsed() ? o.position : o.actuation};
+    if (const int rc = cli::run_if_kinetostatic(kin, run); rc >= 0) return rc;
+  }
+#endif
 
   std::unique_ptr<cli::Backend> backend;
   try {

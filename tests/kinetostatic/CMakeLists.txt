@@ -18,3 +18,18 @@ if(CONTIMO_BUILD_BENCHMARKS)
   add_test(NAME kinetostatic.bench_smoke COMMAND contimo_kinetostatic_bench --benchmark_min_time=0.01)
   set_tests_properties(kinetostatic.bench_smoke PROPERTIES LABELS "bench")
 endif()
+
+# The command-line tool with the kinetostatic model, run as a user would.
+if(TARGET contimo)
+  add_test(NAME cli.kinetostatic_ik_json COMMAND contimo --local ik --robot cdr --position 0.075,0,-0.175
+           --model kinetostatic --load 0,0,-9.81 --json)
+  set_tests_properties(cli.kinetostatic_ik_json PROPERTIES PASS_REGULAR_EXPRESSION "\"model\":\"kinetostatic\".*\"status\":\"ok\".*\"tip_wrench\"")
+  add_test(NAME cli.kinetostatic_needs_local COMMAND contimo ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic)
+  set_tests_properties(cli.kinetostatic_needs_local PROPERTIES PASS_REGULAR_EXPRESSION "does not serve the kinetostatic model")
+  add_test(NAME cli.load_needs_kinetostatic COMMAND contimo --local ik --robot cdr --position 0.075,0,-0.175 --load 0,0,-9.81)
+  set_tests_properties(cli.load_needs_kinetostatic PROPERTIES PASS_REGULAR_EXPRESSION "need --model kinetostatic")
+  add_test(NAME cli.kinetostatic_planar_invalid COMMAND contimo --local ik --robot planar --pose 0,0,0 --model kinetostatic)
+  set_tests_properties(cli.kinetostatic_planar_invalid PROPERTIES PASS_REGULAR_EXPRESSION "CDR only")
+  set_tests_properties(cli.kinetostatic_ik_json cli.kinetostatic_needs_local cli.load_needs_kinetostatic
+                       cli.kinetostatic_planar_invalid PROPERTIES LABELS "kinetostatic;cli")
+endif()

@@ -1,0 +1,188 @@
+#include "cmd_kinetostatic.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "contimo/kinetostatic.hpp"
+#include "contimo/robot_registry.hpp"
+
+namespace contimo::cli {
+namespace {
+
+using nlohmann::json;
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+Vec3 triple(const std::string& option, const std::string& text) {
+  std::stringstream in(text);
+  std::string item;
+  Vec3 v;
+  int n = 0;
+  while (std::getline(in, item, ',')) {
+    if (n == 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
+    try {
+      std::size_t used = 0;
+      v(n) = std::stod(item, &used);
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(option, "'" + item + "' is not a number (in '" + text + "')");
+    }
+    ++n;
+  }
+  if (n != 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
+  return v;
+}
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json mat(const Mat3& m) { return json::array({vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}); }
+
+RobotDescription find_robot(const KinetostaticRun& run) {
+  if (!run.robot_file.empty()) {
+    RobotDescription d = load_robot_file(run.robot_file);
+    if (run.robot.empty() || run.robot == d.name) return d;
+  }
+  const RobotRegistry registry = RobotRegistry::load_directory(run.robot_dir.empty() ? default_robot_dir() : run.robot_dir);
+  if (const RobotModel* m = registry.find(run.robot)) return m->description();
+  std::string known;
+  for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::runtime_error("unknown robot '" + run.robot + "' (known: " + known + ")");
+}
+
+std::string to_json(const std::string& robot, const std::string& command, const Load& load,
+                    const KinetostaticResult& s, double us) {
+  json j;
+  j["robot"] = robot;
+  j["command"] = command;
+  j["model"] = "kinetostatic";
+  j["status"] = to_string(s.status);
+  j["message"] = s.message;
+  j["position"] = vec(s.pose);
+  j["actuation"] = vec(s.actuation);
+  j["bending_angle"] = vec(s.bending_angle);
+  j["bending_plane"] = vec(s.bending_plane);
+  j["jacobian"] = mat(s.jacobian);
+  j["compliance"] = mat(s.compliance);
+  if (s.limit.kind != LimitKind::none)
+    j["limit"] = {{"kind", to_string(s.limit.kind)}, {"chain", s.limit.chain + 1}, {"value", s.limit.value},
+                  {"lower", s.limit.lower},          {"upper", s.limit.upper}};
+  j["load"] = {{"force", vec(load.force)}, {"moment", vec(load.moment)}, {"gravity", load.gravity}};
+  json tips = json::array(), reactions = json::array(), shapes = json::array();
+  for (const TranslatorResult& t : s.translators) {
+    tips.push_back({{"force", vec(t.tip_force)}, {"moment", vec(t.tip_moment)}});
+    reactions.push_back(vec(t.base_moment));
+    json shape = json::array();
+    for (const Vec3& p : t.shape) shape.push_back(vec(p));
+    shapes.push_back(shape);
+  }
+  j["tip_wrench"] = tips;
+  j["reaction_moments"] = reactions;
+  j["constraint_moment"] = vec(s.constraint_moment);
+  if (!s.translators[0].shape.empty()) j["shapes"] = shapes;
+  j["equilibrium_residual"] = {{"position", s.residual.position}, {"tangent", s.residual.tangent}, {"force", s.residual.force}};
+  j["residual"] = s.residual.position;
+  j["seed_source"] = to_string(s.seed_source);
+  j["iterations"] = s.iterations;
+  j["load_steps"] = s.load_steps;
+  j["solve_time_us"] = us;
+  return j.dump();
+}
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+std::string row(const Vec3& v, const char* format, double scale = 1.0) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) out += (i ? "  " : "") + fmt(format, v(i) * scale);
+  return out;
+}
+
+std::string to_text(const std::string& robot, const std::string& command, const KinetostaticResult& s, double us) {
+  std::ostringstream o;
+  o << robot << " " << command << " (kinetostatic): " << to_string(s.status) << "\n";
+  if (!s.message.empty()) o << "  " << s.message << "\n";
+  if (s.status == Status::invalid_request) return o.str();
+  o << "  position        " << row(s.pose, "%10.6f") << "  m\n";
+  o << "  actuation q     " << row(s.actuation, "%10.6f") << "  m\n";
+  o << "  bending angle   " << row(s.bending_angle, "%10.4f", kDeg) << "  deg\n";
+  o << "  bending plane   " << row(s.bending_plane, "%10.4f", kDeg) << "  deg\n";
+  for (std::size_t i = 0; i < 3; ++i)
+    o << "  tip force " << i + 1 << "     " << row(s.translators[i].tip_force, "%10.4f") << "  N\n";
+  o << "  equilibrium     position " << fmt("%.2e", s.residual.position) << " m, tangent "
+    << fmt("%.2e", s.residual.tangent) << " rad, force " << fmt("%.2e", s.residual.force) << " N\n";
+  o << "  solver          " << s.iterations << " iterations, " << s.load_steps << " load steps, seed "
+    << to_string(s.seed_source) << ", " << fmt("%.1f", us) << " us\n";
+  return o.str();
+}
+
+}  // namespace
+
+void add_kinetostatic_options(CLI::App& c, KinetostaticCli& k) {
+  c.add_option("--model", k.model, "cc (constant curvature, default) or kinetostatic (CDR under load)")
+      ->check(CLI::IsMember({"cc", "kinetostatic"}));
+  c.add_option("--load", k.load, "fx,fy,fz: external force on the platform [N] (kinetostatic)");
+  c.add_option("--moment", k.moment, "mx,my,mz: external moment on the platform [N m] (kinetostatic)");
+  c.add_option("--gravity-direction", k.gravity_direction, "gx,gy,gz: direction of gravity (kinetostatic; default: robot file)");
+  c.add_flag("--no-gravity", k.no_gravity, "Leave out the robot's own weight (kinetostatic)");
+  c.add_flag("--shapes", k.shapes, "Print each translator's sampled centreline (kinetostatic, JSON)");
+}
+
+int run_if_kinetostatic(const KinetostaticCli& k, const KinetostaticRun& run) {
+  const std::string command = run.inverse ? "ik" : "fk";
+  if (!k.wanted()) {
+    if (k.load.empty() && k.moment.empty() && k.gravity_direction.empty() && !k.no_gravity && !k.shapes) return -1;
+    std::cerr << "contimo: --load, --moment, --gravity-direction, --no-gravity and --shapes need --model kinetostatic\n";
+    return 2;
+  }
+  try {
+    if (run.robot.empty() && run.robot_file.empty()) throw CLI::RequiredError("--robot");
+    if (!run.local) {
+      std::cerr << "contimo: the daemon does not serve the kinetostatic model yet; run with --local\n";
+      return 2;
+    }
+    Load load;
+    load.gravity = !k.no_gravity;
+    if (!k.load.empty()) load.force = triple("--load", k.load);
+    if (!k.moment.empty()) load.moment = triple("--moment", k.moment);
+    if (!k.gravity_direction.empty()) load.gravity_direction = triple("--gravity-direction", k.gravity_direction);
+    const RobotDescription d = find_robot(run);
+    const KinetostaticModel model(d);
+    if (d.type != RobotType::cdr) {  // the model's own invalid_request says why
+      const KinetostaticResult s = model.ik(KinetostaticIkRequest{});
+      std::cout << (run.json ? to_json(d.name, command, load, s, 0.0) + "\n" : to_text(d.name, command, s, 0.0));
+      return 1;
+    }
+    if (run.point.empty())
+      throw CLI::ValidationError(command, run.inverse ? "--model kinetostatic needs --position x,y,z"
+                                                      : "--model kinetostatic needs --actuation q1,q2,q3");
+    const auto t0 = std::chrono::steady_clock::now();
+    KinetostaticResult s;
+    if (run.inverse) {
+      KinetostaticIkRequest r;
+      r.target = triple("--position", run.point);
+      r.load = load;
+      r.sample_shapes = k.shapes;
+      s = model.ik(r);
+    } else {
+      KinetostaticFkRequest r;
+      r.actuation = triple("--actuation", run.point);
+      r.load = load;
+      r.sample_shapes = k.shapes;
+      s = model.fk(r);
+    }
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << (run.json ? to_json(d.name, command, load, s, us) + "\n" : to_text(d.name, command, s, us));
+    return s.status == Status::ok ? 0 : 1;
+  } catch (const CLI::Error& e) {
+    std::cerr << "contimo: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "contimo: " << e.what() << "\n";
+    return 3;
+  }
+}
+
+}  // namespace contimo::cli
