@@ -24,3 +24,7 @@ target_link_libraries(contimod PRIVATE contimo_daemon CLI11::CLI11)
 target_compile_definitions(contimod PRIVATE CONTIMO_VERSION="${PROJECT_VERSION}")
 contimo_target_options(contimod)
 install(TARGETS contimod RUNTIME DESTINATION bin)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_pool/CMakeLists.txt)
+  add_subdirectory(ipopt_pool)
+endif()
