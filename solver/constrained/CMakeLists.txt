@@ -1,0 +1,27 @@
+# Workspace analysis (pure C++) and constrained IK (Ipopt, behind internal headers). No DDS.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_library(contimo_workspace src/workspace.cpp src/workspace_output.cpp)
+add_library(contimo::workspace ALIAS contimo_workspace)
+target_include_directories(contimo_workspace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(contimo_workspace PUBLIC contimo::solver PRIVATE contimo_solver_internal)
+set_target_properties(contimo_workspace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+contimo_target_options(contimo_workspace)
+find_package(Threads REQUIRED)
+target_link_libraries(contimo_workspace PRIVATE Threads::Threads)
+
+add_library(contimo_constrained src/constrained_ik.cpp src/cdr_nlp.cpp src/planar_nlp.cpp src/ipopt_runner.cpp)
+add_library(contimo::constrained ALIAS contimo_constrained)
+target_include_directories(contimo_constrained PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(contimo_constrained PUBLIC contimo::solver contimo::workspace
+                                          PRIVATE contimo_solver_internal PkgConfig::IPOPT)
+set_target_properties(contimo_constrained PROPERTIES POSITION_INDEPENDENT_CODE ON)
+contimo_target_options(contimo_constrained)
+
+# Internal headers (the Ipopt adapter, the formulations) for this library's own tests and benchmarks.
+add_library(contimo_constrained_internal INTERFACE)
+target_include_directories(contimo_constrained_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(contimo_constrained_internal INTERFACE contimo_constrained contimo_solver_internal PkgConfig::IPOPT)

@@ -1,0 +1,24 @@
+# Constrained IK, workspace analysis and the isolated Ipopt pool. Label: constrained.
+# The pool has no DDS dependency, so it is built here when the service (which normally adds it) is off.
+if(NOT TARGET contimo_ipopt_pool)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/service/ipopt_pool ${CMAKE_BINARY_DIR}/ipopt_pool_standalone)
+endif()
+
+add_executable(contimo_constrained_tests
+  test_nlp_derivatives.cpp
+  test_constrained_ik.cpp
+  test_workspace.cpp
+)
+target_link_libraries(contimo_constrained_tests PRIVATE contimo_constrained_internal GTest::gmock GTest::gtest_main)
+target_compile_definitions(contimo_constrained_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+contimo_target_options(contimo_constrained_tests)
+gtest_discover_tests(contimo_constrained_tests PROPERTIES LABELS "constrained" DISCOVERY_TIMEOUT 30)
+
+# The pool's tests never run Ipopt in their own process: every solve goes to a worker process.
+add_executable(contimo_ipopt_pool_tests test_ipopt_pool.cpp)
+target_link_libraries(contimo_ipopt_pool_tests PRIVATE contimo::ipopt_pool GTest::gmock GTest::gtest_main)
+target_compile_definitions(contimo_ipopt_pool_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+add_dependencies(contimo_ipopt_pool_tests contimo-ipopt-worker)
+contimo_target_options(contimo_ipopt_pool_tests)
+gtest_discover_tests(contimo_ipopt_pool_tests PROPERTIES LABELS "constrained" DISCOVERY_TIMEOUT 30)
+
