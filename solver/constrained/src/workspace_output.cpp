@@ -58,13 +58,14 @@ std::string workspace_svg(const WorkspaceResult& r, int slices) {
   std::ostringstream s;
   const double scale = 1.0;  // 1 SVG unit per millimetre
   const double w = r.cells[0] * r.resolution * 1000.0 * scale, h = r.cells[1] * r.resolution * 1000.0 * scale;
+  const double title_w = std::max(w + 20, 560.0);  // room for the caption
   if (r.inside.empty()) return "<svg xmlns='http://www.w3.org/2000/svg'/>\n";
   if (r.robot == RobotType::planar) {
-    s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << num(w + 20) << "' height='" << num(h + 40)
-      << "' viewBox='-10 -30 " << num(w + 20) << " " << num(h + 40) << "'>\n"
+    s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << num(title_w) << "' height='" << num(h + 40)
+      << "' viewBox='-10 -30 " << num(title_w) << " " << num(h + 40) << "'>\n"
       << "<text x='0' y='-12' font-size='12'>planar translational workspace at phi = " << num(r.phi)
       << " rad: area " << num(r.measure * 1e6) << " mm^2 (" << num(r.resolution * 1000) << " mm cells)</text>\n"
-      << "<g fill='steelblue'>";
+      << "<g fill='steelblue' shape-rendering='crispEdges'>";
     panel(s, r, 0, 0, 0, scale);
     s << "</g>\n</svg>\n";
     return s.str();
@@ -90,7 +91,7 @@ std::string workspace_svg(const WorkspaceResult& r, int slices) {
     const double ox = 10 + (k % cols) * (w + 20), oy = 30 + (k / cols) * (h + 40) + 20;
     s << "<text x='" << num(ox) << "' y='" << num(oy - 5) << "' font-size='12'>z = "
       << num(r.centre(0, 0, iz).z() * 1000) << " mm</text>\n<rect x='" << num(ox) << "' y='" << num(oy)
-      << "' width='" << num(w) << "' height='" << num(h) << "' fill='none' stroke='gray'/>\n<g fill='steelblue'>";
+      << "' width='" << num(w) << "' height='" << num(h) << "' fill='none' stroke='gray'/>\n<g fill='steelblue' shape-rendering='crispEdges'>";
     panel(s, r, iz, ox, oy, scale);
     s << "</g>\n";
   }

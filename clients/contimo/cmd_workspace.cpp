@@ -1,0 +1,113 @@
+#include "cmd_workspace.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "contimo/workspace.hpp"
+
+namespace contimo::cli {
+namespace {
+
+constexpr double kSeedVolumeMm3 = 9.47e7;  // seed 000, section 2.2
+
+void progress_bar(const WorkspaceProgress& p) {
+  const int width = 30, filled = static_cast<int>(p.fraction() * width + 0.5);
+  std::fprintf(stderr, "\r[%.*s%.*s] %3d%%  %.1f s", filled, "##############################", width - filled,
+               "------------------------------", static_cast<int>(p.fraction() * 100 + 0.5), p.elapsed_s);
+  std::fflush(stderr);
+}
+
+std::string svg_path(const std::string& csv) {
+  const auto dot = csv.rfind('.');
+  const auto slash = csv.rfind('/');
+  const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return (has_ext ? csv.substr(0, dot) : csv) + ".svg";
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  if (!(f << text)) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+CLI::App* add_workspace_command(CLI::App& app, WorkspaceOptions& o) {
+  auto* w = app.add_subcommand("workspace", "Workspace analysis (--local): CDR volume, planar area at --phi");
+  w->add_option("--resolution", o.resolution, "Grid spacing [m] (default 0.005 for cdr, 0.001 for planar)")
+      ->check(CLI::Range(1e-4, 0.1));
+  w->add_option("--phi", o.phi, "Planar: platform orientation [rad]")->capture_default_str();
+  w->add_option("--interference", o.interference, "CDR tube interference constraint: on, off or both (compare)")
+      ->check(CLI::IsMember({"on", "off", "both"}))->capture_default_str();
+  w->add_option("--out", o.out, "Write the points (CDR) or boundary (planar) as CSV here, and an SVG beside it");
+  w->add_option("--threads", o.threads, "Threads for the grid")->check(CLI::Range(1, 64))->capture_default_str();
+  w->fallthrough();
+  return w;
+}
+
+int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOptions& o, bool json, bool local) {
+  if (!local) throw CLI::ValidationError("workspace", "needs --local (the daemon's workspace job is not wired yet)");
+  const std::unique_ptr<RobotModel> model = make_model(backend.describe(robot));
+  const bool cdr = model->type() == RobotType::cdr;
+  WorkspaceRequest req;
+  req.resolution = o.resolution.value_or(cdr ? 0.005 : 0.001);
+  req.phi = o.phi;
+  req.threads = o.threads;
+  std::vector<bool> modes{o.interference != "off"};
+  if (o.interference == "both") modes = {true, false};
+  nlohmann::json report = {{"robot", model->name()}, {"command", "workspace"}, {"resolution_m", req.resolution}};
+  std::vector<WorkspaceResult> results;
+  for (bool inter : modes) {
+    req.interference = inter;
+    WorkspaceResult w = analyse_workspace(*model, req, nullptr, progress_bar);
+    std::fprintf(stderr, "\n");
+    if (w.outcome != WorkspaceOutcome::completed) throw std::runtime_error("workspace: " + w.message);
+    results.push_back(std::move(w));
+  }
+  const WorkspaceResult& w = results.front();
+  if (!o.out.empty()) {
+    write_file(o.out, workspace_csv(w));
+    write_file(svg_path(o.out), workspace_svg(w));
+    report["csv"] = o.out;
+    report["svg"] = svg_path(o.out);
+  }
+  if (cdr) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const WorkspaceResult& r : results)
+      runs.push_back({{"interference", r.interference}, {"cells", r.count}, {"volume_mm3", r.measure * 1e9},
+                      {"ratio_to_seed", r.measure * 1e9 / kSeedVolumeMm3},
+                      {"rejected_by_interference", r.rejected_by_interference}, {"elapsed_s", r.elapsed_s}});
+    report["runs"] = runs;
+    report["seed_volume_mm3"] = kSeedVolumeMm3;
+  } else {
+    report["phi_rad"] = w.phi;
+    report["area_mm2"] = w.measure * 1e6;
+    report["cells"] = w.count;
+    report["boundary_points"] = w.boundary().size();
+    report["elapsed_s"] = w.elapsed_s;
+  }
+  if (json) {
+    std::cout << report.dump() << std::endl;
+    return 0;
+  }
+  if (cdr) {
+    for (const WorkspaceResult& r : results)
+      std::printf("cdr workspace: %.4g mm^3 (%zu cells of %g mm, interference %s, %zu cells excluded by it), "
+                  "%.1f%% of seed 000's 9.47e7 mm^3, %.2f s\n",
+                  r.measure * 1e9, r.count, r.resolution * 1000, r.interference ? "on" : "off",
+                  r.rejected_by_interference, 100.0 * r.measure * 1e9 / kSeedVolumeMm3, r.elapsed_s);
+    if (results.size() == 2)
+      std::printf("interference changes the volume by %.3g mm^3 (%.2f%%)\n",
+                  (results[0].measure - results[1].measure) * 1e9,
+                  100.0 * (results[0].measure - results[1].measure) / results[1].measure);
+  } else {
+    std::printf("planar workspace at phi = %g rad: %.6g mm^2 (%zu cells of %g mm, %zu boundary cells), %.2f s\n",
+                w.phi, w.measure * 1e6, w.count, w.resolution * 1000, w.boundary().size(), w.elapsed_s);
+  }
+  if (!o.out.empty()) std::printf("wrote %s and %s\n", o.out.c_str(), svg_path(o.out).c_str());
+  return 0;
+}
+
+}  // namespace contimo::cli
