@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 
 #include "kin_support.hpp"
 
@@ -117,6 +118,7 @@ TEST(KinetostaticPhysics, StiffLimitApproachesTheWeightlessUnloadedPose) {
     const KinetostaticResult s = fk_at(KinetostaticModel(scaled(k, false)), q, test::kilogram());
     ASSERT_EQ(s.status, Status::ok) << s.message;
     const double err = (s.pose - base.pose).norm();
+    std::printf("1 kg, stiffness x %.0f: %.4f mm from the weightless unloaded pose\n", k, 1e3 * err);
     if (last > 0.0) {
       EXPECT_NEAR(last / err, 10.0, 1.5) << "k = " << k;  // first order in 1/k
     }
@@ -125,7 +127,8 @@ TEST(KinetostaticPhysics, StiffLimitApproachesTheWeightlessUnloadedPose) {
 }
 
 // Constant curvature is what the formulation gives when the joints are short beside the tube: the internal force
-// that reverses the moment across the tube varies the moment within a joint by O(L / D).
+// that reverses the moment across the tube varies the moment within a joint by O(L / D) (measured: the bending
+// angles approach cc as (L / D)^2, the antisymmetric first-order part does not change a joint's total turn).
 TEST(KinetostaticPhysics, WeightlessShapesApproachConstantCurvatureAsJointsShorten) {
   Load none;
   none.gravity = false;
@@ -138,6 +141,9 @@ TEST(KinetostaticPhysics, WeightlessShapesApproachConstantCurvatureAsJointsShort
     ASSERT_EQ(s.status, Status::ok) << s.message;
     ASSERT_EQ(cc.status, Status::ok) << cc.message;
     const double dev = (s.bending_angle - cc.bending_angle).cwiseAbs().maxCoeff();
+    std::printf("weightless, L = %.1f mm (L/D = %.3f): largest |theta - theta_cc| %.3f deg, platform %.3f mm from cc\n",
+                1e3 * d.cdr().joint_length, d.cdr().joint_length / d.cdr().tube_length, dev / test::kDeg,
+                1e3 * (s.pose - cc.pose).norm());
     EXPECT_LT(dev, 0.75 * last) << "L factor " << f;
     EXPECT_LT(std::abs(s.translators[0].pj_bending - s.translators[0].dj_bending), 1e-9);  // parallel end disks
     last = dev;

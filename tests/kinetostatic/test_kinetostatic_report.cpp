@@ -36,11 +36,13 @@ TEST(KinetostaticReport, ConstantCurvatureErrorAtTheHundredTargets) {
   const auto cc = make_model(test::cdr_description());
   const std::vector<Vec3> targets = test::evaluation_targets();
   const char* circles[] = {"C1 (150 mm, z -175)", "C2 (300 mm, z -175)", "C3 (150 mm, z -225)", "C4 (300 mm, z -225)"};
-  for (const bool payload : {false, true}) {
+  for (const int kind : {0, 1, 2}) {  // weightless, gravity only, gravity and 1 kg
+    const bool payload = kind == 2;
     Load load = payload ? test::kilogram() : Load{};
+    load.gravity = kind > 0;
     double total = 0.0, worst = 0.0, total_z = 0.0;
     int n = 0, iterations = 0, load_steps = 0;
-    std::printf("%s:\n", payload ? "1 kg payload + gravity" : "gravity only");
+    std::printf("%s:\n", kind == 2 ? "1 kg payload + gravity" : (kind == 1 ? "gravity only" : "no gravity, no load (internal wrench only)"));
     for (int c = 0; c < 4; ++c) {
       double sum = 0.0;
       std::optional<ShootingState> warm;
@@ -78,7 +80,7 @@ TEST(KinetostaticReport, ConstantCurvatureErrorAtTheHundredTargets) {
                 1e3 * total / n, 1e3 * worst, 1e3 * total_z / n, static_cast<double>(iterations) / n,
                 static_cast<double>(load_steps) / n);
     if (payload) std::printf("  paper (measured on the prototype, 1 kg): cc 4.43 mm, kinetostatic 1.93 mm\n");
-    else std::printf("  paper (measured on the prototype, no load): cc 2.75 mm, kinetostatic 1.53 mm\n");
+    if (kind == 1) std::printf("  paper (measured on the prototype, no load): cc 2.75 mm, kinetostatic 1.53 mm\n");
   }
 }
 
