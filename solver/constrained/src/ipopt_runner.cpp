@@ -136,7 +136,11 @@ IpoptOutcome run_ipopt(const NlpProblem& problem, const IpoptSettings& settings,
   std::lock_guard<std::mutex> lock(ipopt_lock());
   Ipopt::SmartPtr<IpoptNlp> nlp = new IpoptNlp(problem, use_warm ? &warm->x : nullptr, use_warm ? &warm->z_lower : nullptr,
                                                use_warm ? &warm->z_upper : nullptr, use_warm ? &warm->lambda : nullptr);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  // One application per process, reused: building one registers every Ipopt option, a large part of the
+  // fixed cost per solve. Every option that a solve may change is set again on each call.
+  static Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  static bool initialized = false;
+  if (!Ipopt::IsValid(app)) app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetIntegerValue("print_level", 0);
   o.SetStringValue("sb", "yes");
@@ -147,18 +151,17 @@ IpoptOutcome run_ipopt(const NlpProblem& problem, const IpoptSettings& settings,
   o.SetNumericValue("acceptable_constr_viol_tol", settings.constraint_tolerance);
   o.SetNumericValue("bound_relax_factor", 0.0);  // the answer must satisfy the bounds exactly, not to 1e-8
   o.SetStringValue("mu_strategy", "adaptive");
-  if (use_warm) {
-    o.SetStringValue("warm_start_init_point", "yes");
-    o.SetNumericValue("warm_start_bound_push", 1e-9);
-    o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-    o.SetNumericValue("mu_init", 1e-6);
-  }
+  o.SetStringValue("warm_start_init_point", use_warm ? "yes" : "no");
+  o.SetNumericValue("warm_start_bound_push", use_warm ? 1e-9 : 1e-3);
+  o.SetNumericValue("warm_start_mult_bound_push", use_warm ? 1e-9 : 1e-3);
+  o.SetNumericValue("mu_init", use_warm ? 1e-6 : 0.1);
   IpoptOutcome out;
   // An empty file name: never read ./ipopt.opt from the working directory.
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+  if (!initialized && app->Initialize("") != Ipopt::Solve_Succeeded) {
     out.status_name = "Initialize_Failed";
     return out;
   }
+  initialized = true;
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   out.status = static_cast<int>(st);
   out.status_name = status_name(st);
