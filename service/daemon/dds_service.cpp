@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -18,6 +19,7 @@
 #include "contimo_idl/type_objects.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
+#include "reply_router.hpp"
 
 namespace contimo::service {
 namespace {
@@ -32,16 +34,32 @@ T* check(T* entity, const char* what) {
 
 }  // namespace
 
+//! Passes the discovery of client reply readers to the router (called on Fast DDS's discovery thread).
+class DiscoveryListener final : public fdds::DomainParticipantListener {
+ public:
+  std::atomic<ReplyRouter*> router{nullptr};
+
+  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    ReplyRouter* r = router.load();
+    if (!r) return;
+    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    if (info.status == Info::DISCOVERED_READER || info.status == Info::CHANGED_QOS_READER)
+      r->reader_discovered(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid());
+    else if (info.status == Info::REMOVED_READER)
+      r->reader_removed(info.info.guid());
+  }
+};
+
 struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListener {
   DaemonConfig& config;
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
   fdds::Topic* request_topic = nullptr;
-  fdds::Topic* reply_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
   fdds::DataReader* request_reader = nullptr;
-  fdds::DataWriter* reply_writer = nullptr;
+  DiscoveryListener discovery;
+  std::unique_ptr<ReplyRouter> router;
   fdds::DataWriter* status_writer = nullptr;
   std::unique_ptr<Engine> engine;
   Clock::time_point started = Clock::now();
@@ -50,17 +68,18 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   std::mutex status_mutex;
   std::condition_variable status_cv;
   bool status_quit = false;
-  std::atomic<uint64_t> write_errors{0};
-  std::mutex write_mutex;
+  std::atomic<uint64_t> unroutable{0};
 
   explicit Impl(DaemonConfig& c) : config(c) {
     engine = std::make_unique<Engine>(config.engine, *this);
     wire::load_profile(config.profile);
-    idl::register_type_objects();  // writer-side evaluation of the clients' content filters
+    idl::register_type_objects();
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
     pqos.name("contimod " + config.instance_id);
-    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos),
+    // Discovery callbacks only: every entity's own statuses stay with its own listener.
+    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos, &discovery,
+                                                    fdds::StatusMask::none()),
                         "participant");
     fdds::TypeSupport request_type(new contimo_msgs::RequestPubSubType());
     fdds::TypeSupport reply_type(new contimo_msgs::ReplyPubSubType());
@@ -70,13 +89,12 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     status_type.register_type(participant);
     request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
                                                     fdds::TOPIC_QOS_DEFAULT), "request topic");
-    reply_topic = check(participant->create_topic(wire::reply_topic, reply_type.get_type_name(),
-                                                  fdds::TOPIC_QOS_DEFAULT), "reply topic");
     status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
                                                    fdds::TOPIC_QOS_DEFAULT), "status topic");
     publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
     subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
-    reply_writer = check(publisher->create_datawriter(reply_topic, wire::reply_writer_qos()), "reply writer");
+    router = std::make_unique<ReplyRouter>(*participant, *publisher, reply_type.get_type_name(), config.max_clients);
+    discovery.router.store(router.get());
     status_writer = check(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
   }
 
@@ -102,25 +120,23 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
         subscriber->delete_datareader(request_reader);
       }
       if (status_writer) publisher->delete_datawriter(status_writer);
-      if (reply_writer) publisher->delete_datawriter(reply_writer);
+      discovery.router.store(nullptr);
+      if (router) router->stop();
       participant->delete_subscriber(subscriber);
       participant->delete_publisher(publisher);
       participant->delete_topic(status_topic);
-      participant->delete_topic(reply_topic);
       participant->delete_topic(request_topic);
+      participant->set_listener(nullptr);
       fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
       participant = nullptr;
     }
   }
 
-  // ReplySink: called from the intake (listener) and worker threads. Fast DDS 2.9.1 evaluates the clients'
-  // content filters in write() with one shared DynamicData per filter, so concurrent writes on this writer
-  // crash (SIGSEGV in DynamicData::clear_all_values): writes are serialised.
+  // ReplySink: called from the intake (listener) and worker threads concurrently, on the client's own writer.
   void send(const Route& route, contimo_msgs::Reply& reply) override {
     eprosima::fastrtps::rtps::WriteParams params;
     params.related_sample_identity(route);
-    std::lock_guard<std::mutex> lock(write_mutex);
-    if (!reply_writer->write(&reply, params)) write_errors.fetch_add(1, std::memory_order_relaxed);
+    if (!router->write(reply.client_id(), reply, params)) unroutable.fetch_add(1, std::memory_order_relaxed);
   }
 
   void on_data_available(fdds::DataReader* reader) override {
@@ -184,9 +200,9 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     for (const auto& l : st.latency())
       lat += fmt::format(" {}_p50={:.0f}us {}_p99={:.0f}us", l.op(), l.p50_us(), l.op(), l.p99_us());
     spdlog::info("stats: received={} replied={} service_errors={} queue={}/{} in_flight={} warm_cache={} "
-                 "write_errors={}{}",
+                 "clients={} unroutable={} refused_clients={}{}",
                  st.received(), replies, errors, st.queue_depth(), st.queue_capacity(), st.in_flight(),
-                 engine->warm_cache().size(), write_errors.load(), lat);
+                 engine->warm_cache().size(), router->clients(), unroutable.load(), router->refused(), lat);
   }
 
   void status_loop() {

@@ -20,6 +20,7 @@ struct DaemonConfig {
   std::chrono::milliseconds status_period{1000};
   std::chrono::seconds stats_log_period{10};
   std::string instance_id;  //!< empty: host-pid
+  std::size_t max_clients = 1024;  //!< reply writers (one per client) at once; further clients get no replies
 };
 
 //! Owns every DDS entity; created in dependency order, deleted in reverse. Throws std::runtime_error

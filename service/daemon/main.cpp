@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--warm-cache", c.engine.warm_cache_capacity, "Warm-start cache entries (client, robot, model)")
       ->capture_default_str();
   app.add_option("--warm-cache-idle-s", idle_s, "Drop a warm-start entry idle this long [s]")->capture_default_str();
+  app.add_option("--max-clients", c.max_clients, "Clients served at once (one reply writer each)")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
   app.add_option("--instance-id", c.instance_id, "Name on the status topic (default: host-pid)");
   app.add_option("--stats-s", stats_s, "Log a stats line every N seconds (0: never)")->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")

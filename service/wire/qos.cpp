@@ -48,9 +48,9 @@ DataWriterQos reply_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   request_reply(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
-  // No writer-side content filtering: in Fast DDS 2.9.1 write() evaluating the readers' filters races with
-  // a client reader being removed (SIGSEGV in ReaderFilterCollection / DynamicData::clear_all_values when a
-  // client leaves under load). With 0 filter slots the clients' ContentFilteredTopic filters on the reader side.
+  q.resource_limits().allocated_samples = 8;  // one writer per client: start small
+  // No filter slots: replies are routed by topic, and Fast DDS 2.9.1's writer-side filter evaluation crashed
+  // when a filtered reader left (SIGSEGV in ReaderFilterCollection).
   q.writer_resource_limits().reader_filters_allocation = eprosima::fastrtps::ResourceLimitedContainerConfig(0, 0, 0);
   return q;
 }

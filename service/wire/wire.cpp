@@ -1,5 +1,6 @@
 #include "contimo_wire/wire.hpp"
 
+#include <cctype>
 #include <cmath>
 
 namespace contimo::wire {
@@ -72,10 +73,18 @@ std::optional<contimo_msgs::Operation> parse_operation(const std::string& name) 
   return std::nullopt;
 }
 
+bool valid_client_id(const std::string& id) {
+  if (id.empty() || id.size() > max_id_length) return false;
+  for (char c : id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return true;
+}
+
 std::optional<std::string> validate(const contimo_msgs::Request& r) {
   if (r.client_id().empty()) return "client_id is empty";
   if (r.client_id().size() > max_id_length)
     return "client_id is longer than " + std::to_string(max_id_length) + " characters";
+  if (!valid_client_id(r.client_id())) return "client_id may hold only letters, digits, '.', '_' and '-'";
   const auto op = static_cast<uint32_t>(r.op());
   if (op > static_cast<uint32_t>(contimo_msgs::OP_DESCRIBE)) return "unknown operation " + std::to_string(op);
   if (r.op() == contimo_msgs::OP_PING) return std::nullopt;

@@ -8,7 +8,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "contimoPubSubTypes.h"
 #include "contimo_client/client.hpp"
+#include "contimo_wire/profile.hpp"
+#include "contimo_wire/qos.hpp"
 
 namespace {
 
@@ -62,6 +73,13 @@ std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra 
   return a;
 }
 
+//! A DDS domain of this test process: other test runs (other build folders, CI) share the machine, and a fixed
+//! domain would let their daemons answer ours. ctest runs each test in its own process.
+int test_domain() {
+  static const int d = 10 + static_cast<int>(getpid() % 220);
+  return d;
+}
+
 client::ClientOptions on(int domain) { return client::ClientOptions{domain, "", ""}; }
 
 std::set<std::string> shm_files() {
@@ -78,7 +96,7 @@ std::set<std::string> shm_files() {
 const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 TEST(ServiceE2E, SeveralClientProcessesGetOnlyTheirOwnCorrectReplies) {
-  const int domain = 171;
+  const int domain = test_domain();
   Process daemon(daemon_args(domain));
   client::Client probe(on(domain));
   ASSERT_TRUE(probe.wait_for_service(client::Millis(10000)));
@@ -89,8 +107,84 @@ TEST(ServiceE2E, SeveralClientProcessesGetOnlyTheirOwnCorrectReplies) {
   for (auto& c : clients) EXPECT_EQ(c->wait(std::chrono::seconds(60)), 0);
 }
 
+//! A plain DDS reader (no filter, own participant) on one client's reply topic: counts what DDS delivers there.
+class ReplyTopicSpy {
+ public:
+  ReplyTopicSpy(int domain, const std::string& client_id) {
+    namespace fdds = eprosima::fastdds::dds;
+    wire::load_profile("");
+    auto* f = fdds::DomainParticipantFactory::get_instance();
+    participant_ = f->create_participant(static_cast<fdds::DomainId_t>(domain), f->get_default_participant_qos());
+    fdds::TypeSupport type(new contimo_msgs::ReplyPubSubType());
+    type.register_type(participant_);
+    topic_ = participant_->create_topic(wire::reply_topic_for(client_id), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    reader_ = subscriber_->create_datareader(topic_, wire::reply_reader_qos());
+  }
+  ~ReplyTopicSpy() {
+    subscriber_->delete_datareader(reader_);
+    participant_->delete_subscriber(subscriber_);
+    participant_->delete_topic(topic_);
+    eprosima::fastdds::dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  bool wait_matched(std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    eprosima::fastdds::dds::SubscriptionMatchedStatus s;
+    while (Clock::now() < end) {
+      reader_->get_subscription_matched_status(s);
+      if (s.current_count > 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  //! Takes everything delivered so far: (samples, samples whose client_id is not `client_id`).
+  std::pair<int, int> take(const std::string& client_id) {
+    contimo_msgs::Reply r;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&r, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++samples_;
+      foreign_ += r.client_id() != client_id;
+    }
+    return {samples_, foreign_};
+  }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  int samples_ = 0, foreign_ = 0;
+};
+
+// The routing proof at the DDS level: another client's replies never reach a client's reader (so it never
+// deserialises them). An unfiltered reader on client B's reply topic sees only B's replies while A is busy.
+TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain));
+  client::Client a(on(domain)), b(on(domain));
+  ASSERT_TRUE(a.wait_for_service(client::Millis(10000)));
+  ASSERT_TRUE(b.wait_for_service(client::Millis(10000)));
+  ReplyTopicSpy spy(domain, b.client_id());
+  ASSERT_TRUE(spy.wait_matched(client::Millis(10000)));
+  const uint64_t b_before = b.counters().received;
+  for (int batch = 0; batch < 3; ++batch) {  // 100 in flight: below the daemon's queue capacity
+    std::vector<std::future<client::Result>> calls;
+    for (int i = 0; i < 100; ++i) calls.push_back(a.ik_async("cdr", IkRequest{cdr_target, std::nullopt}));
+    for (auto& f : calls) EXPECT_EQ(f.get().code, Code::ok);
+  }
+  EXPECT_EQ(b.ping().code, Code::ok);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // anything misdelivered would have arrived
+  EXPECT_EQ(b.counters().received - b_before, 1u) << "B's reader took samples that were not its replies";
+  EXPECT_EQ(a.counters().received, a.counters().replies + 1);  // + the handshake ping
+  const auto [samples, foreign] = spy.take(b.client_id());
+  EXPECT_EQ(foreign, 0) << "replies of client A were delivered on B's reply topic";
+  EXPECT_LE(samples, 1);  // B's ping (if the spy matched the writer before it)
+  EXPECT_EQ(a.counters().misrouted + b.counters().misrouted, 0u);
+}
+
 TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
-  const int domain = 172;
+  const int domain = test_domain();
   Process daemon(daemon_args(domain));
   client::Client c(on(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -120,7 +214,7 @@ TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
 }
 
 TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
-  const int domain = 173;
+  const int domain = test_domain();
   Process daemon(daemon_args(domain));
   client::Client c(on(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -147,7 +241,7 @@ TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
 }
 
 TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory) {
-  const int domain = 174;
+  const int domain = test_domain();
   const auto shm_before = shm_files();
   {
     Process daemon(daemon_args(domain));
@@ -175,7 +269,7 @@ TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory)
 }
 
 TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
-  const int domain = 177;
+  const int domain = test_domain();
   client::Client c(on(domain));
   {
     Process daemon(daemon_args(domain));
@@ -192,7 +286,7 @@ TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
 }
 
 TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
-  const int domain = 175;
+  const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--workers", "1", "--queue", "4", "--test-solve-delay-us", "20000"}));
   client::Client c(on(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -214,7 +308,7 @@ TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
 }
 
 TEST(ServiceE2E, ALateJoiningReaderGetsTheStatusAtOnce) {
-  const int domain = 176;
+  const int domain = test_domain();
   Process daemon(daemon_args(domain));
   {
     client::Client c(on(domain));

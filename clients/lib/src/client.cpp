@@ -11,7 +11,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
@@ -44,7 +43,7 @@ uint64_t now_ns() {
       std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count());
 }
 
-//! host-pid-random, restricted to characters that need no quoting in a filter parameter.
+//! host-pid-counter-random, restricted to the characters a topic name takes (wire::valid_client_id).
 std::string make_client_id() {
   char host[64] = {};
   gethostname(host, sizeof host - 1);
@@ -89,7 +88,6 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
   fdds::Subscriber* subscriber = nullptr;
   fdds::Topic* request_topic = nullptr;
   fdds::Topic* reply_topic = nullptr;
-  fdds::ContentFilteredTopic* filtered = nullptr;
   fdds::Topic* status_topic = nullptr;
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;
@@ -114,10 +112,11 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
 
   explicit Impl(ClientOptions o) : options(std::move(o)) {
     if (options.client_id.empty()) options.client_id = make_client_id();
-    for (char ch : options.client_id)
-      if (ch == '\'' || ch == '"' || ch == '\\') throw std::runtime_error("client_id must not contain quotes");
+    if (!wire::valid_client_id(options.client_id))
+      throw std::runtime_error("client_id must be 1.." + std::to_string(wire::max_id_length) +
+                               " letters, digits, '.', '_' or '-'");
     wire::load_profile(options.profile);
-    idl::register_type_objects();  // before the content filter (FIELD-NOTES)
+    idl::register_type_objects();
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
     pqos.name("contimo client " + options.client_id);
@@ -131,18 +130,15 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     status_type.register_type(participant);
     request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
                                                     fdds::TOPIC_QOS_DEFAULT), "request topic");
-    reply_topic = check(participant->create_topic(wire::reply_topic, reply_type.get_type_name(),
-                                                  fdds::TOPIC_QOS_DEFAULT), "reply topic");
+    // This client's own reply topic: the daemon creates a writer on it when it discovers this reader.
+    reply_topic = check(participant->create_topic(wire::reply_topic_for(options.client_id),
+                                                  reply_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT),
+                        "reply topic");
     status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
                                                    fdds::TOPIC_QOS_DEFAULT), "status topic");
-    // Only this client's replies reach this reader; the daemon's writer evaluates the filter.
-    filtered = check(participant->create_contentfilteredtopic(
-                         std::string(wire::reply_topic) + "/" + options.client_id, reply_topic,
-                         wire::reply_filter_expression, {"'" + options.client_id + "'"}),
-                     "content-filtered reply topic");
     publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
     subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
-    reader = check(subscriber->create_datareader(filtered, wire::reply_reader_qos(), this), "reply reader");
+    reader = check(subscriber->create_datareader(reply_topic, wire::reply_reader_qos(), this), "reply reader");
     writer = check(publisher->create_datawriter(request_topic, wire::request_writer_qos(), this), "request writer");
     reaper = std::thread([this] { reap_loop(); });
   }
@@ -166,7 +162,6 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     publisher->delete_datawriter(writer);
     participant->delete_subscriber(subscriber);
     participant->delete_publisher(publisher);
-    participant->delete_contentfilteredtopic(filtered);
     participant->delete_topic(status_topic);
     participant->delete_topic(reply_topic);
     participant->delete_topic(request_topic);
@@ -193,6 +188,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       if (!info.valid_data) continue;
       const auto now = Clock::now();
       std::lock_guard<std::mutex> lock(mutex);
+      ++counters.received;
       if (reply.client_id() != options.client_id) {
         ++counters.misrouted;
         continue;

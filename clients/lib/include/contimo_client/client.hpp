@@ -23,7 +23,7 @@ using Millis = std::chrono::milliseconds;
 struct ClientOptions {
   int domain = 0;
   std::string profile;    //!< XML profile; empty: the loopback profile; "none": Fast DDS defaults
-  std::string client_id;  //!< empty: host-pid-random (unique per Client)
+  std::string client_id;  //!< empty: host-pid-counter-random (unique per Client); else [A-Za-z0-9._-]{1,128}
 };
 
 struct CallOptions {
@@ -46,6 +46,7 @@ struct Result {
 };
 
 struct Counters {
+  uint64_t received = 0;   //!< reply samples this client's reader took (its own, handshakes included)
   uint64_t sent = 0;
   uint64_t replies = 0;    //!< matched to a pending call
   uint64_t lost = 0;       //!< calls that timed out

@@ -46,6 +46,9 @@ inline constexpr std::size_t max_id_length = 128;
 inline constexpr std::size_t max_robot_name_length = 128;
 inline constexpr std::size_t vector_length = 3;
 
+//! A client id usable in a reply topic name: 1..max_id_length characters of [A-Za-z0-9._-].
+bool valid_client_id(const std::string& id);
+
 //! Checks the fields every operation shares (ids, operation, model, robot name length, sizes, NaN).
 //! Returns the reason when the request is invalid. Does not look up the robot.
 std::optional<std::string> validate(const contimo_msgs::Request& r);
