@@ -26,6 +26,10 @@ void load_profile(const std::string& path) {
   auto* factory = eprosima::fastdds::dds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
     throw std::runtime_error("cannot load DDS profile file " + file);
+  // Fast DDS 2.9 takes the default participant QoS from the XML default profile only in load_profiles()
+  // (once, lazily); without this call get_default_participant_qos() keeps the builtin defaults (all
+  // interfaces, multicast, no security properties) although the file was loaded.
+  factory->load_profiles();
 }
 
 }  // namespace contimo::wire
