@@ -1,0 +1,27 @@
+# Deployment tests.
+#   security:  DDS Security on loopback, no containers (a test PKI made by deploy/security/make-test-pki.sh).
+#   container: the image built and run with podman (tests/deploy/test_container.sh; skips with exit 77 only
+#              when this machine cannot start containers at all).
+if(NOT TARGET contimod OR NOT TARGET contimo)
+  return()
+endif()
+
+add_executable(contimo_secure_probe secure_probe.cpp)
+target_link_libraries(contimo_secure_probe PRIVATE contimo::wire)
+contimo_target_options(contimo_secure_probe)
+
+add_test(NAME deploy.security
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_security.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo>
+                 $<TARGET_FILE:contimo_secure_probe> ${CMAKE_CURRENT_BINARY_DIR}/security)
+set_tests_properties(deploy.security PROPERTIES LABELS "security;deploy" TIMEOUT 240)
+
+# The image does not depend on the host build's sanitizer flags: CI's ASan/TSan runs of the suite would only
+# build the same image a second time (several minutes on 2 cores).
+if(NOT CONTIMO_SANITIZE AND NOT CONTIMO_TSAN)
+  add_test(NAME deploy.container
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_container.sh $<TARGET_FILE:contimo>)
+  # RUN_SERIAL: the image build takes both cores for minutes, and the stop-within-2-s and /dev/shm checks
+  # should not race other tests' daemons.
+  set_tests_properties(deploy.container PROPERTIES LABELS "container;deploy" TIMEOUT 1500 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77)
+endif()

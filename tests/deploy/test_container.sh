@@ -1,0 +1,158 @@
+#!/usr/bin/env bash
+# The container image under a real runtime (podman): build the base if missing and the image, run contimod
+# in it with the loopback-only profile, ask ik/fk from the host and from a second container, check the health
+# check, stop it and check exit 0 within 2 s with none of its /dev/shm files left.
+#   tests/deploy/test_container.sh HOST_CONTIMO
+# Environment: CONTIMO_CONTAINER_CONTEXT (build context; default the repository root),
+#   CONTIMO_CONTAINER_KEEP=1 (keep the test image afterwards).
+# Exit 77 (CTest: skipped) only when this machine cannot start containers at all.
+set -uo pipefail
+host_contimo=$1
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../.." && pwd)
+context=${CONTIMO_CONTAINER_CONTEXT:-$root}
+base=localhost/debian:bookworm
+image=localhost/contimo:test-$$
+name=contimo-test-$$
+client_name=contimo-test-client-$$
+failures=0
+say() { printf '[container] %s\n' "$*"; }
+fail() { printf '[container] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+skip() { printf '[container] SKIPPED: %s\n' "$*"; exit 77; }
+sudo=()
+[[ $(id -u) -eq 0 ]] || sudo=(sudo -n)
+
+# --- what the test needs -------------------------------------------------------------------------------------
+missing=()
+for tool in podman buildah runc debootstrap; do command -v "$tool" >/dev/null || missing+=("$tool"); done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  say "installing ${missing[*]}"
+  { "${sudo[@]}" apt-get update -q && DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -q podman buildah runc debootstrap; } \
+    >/tmp/contimo-container-apt.$$.log 2>&1 ||
+    { tail -5 /tmp/contimo-container-apt.$$.log; skip "cannot install podman/buildah/runc/debootstrap (need root or sudo)"; }
+  rm -f /tmp/contimo-container-apt.$$.log
+fi
+[[ $(id -u) -eq 0 ]] || skip "runs as root only (rootless podman cannot raise ulimits here; see FIELD-NOTES)"
+
+# runc, host network: crun fails on these machines (cgroups hybrid mode); loopback is the only network here.
+run=(podman --runtime runc run --network host --ulimit nofile=1024:1024 --ulimit nproc=4096:4096)
+built_base=0 created_image=0
+cleanup() {
+  podman rm -f -t 0 "$name" "$client_name" >/dev/null 2>&1
+  if [[ $created_image == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$image" >/dev/null 2>&1; fi
+  if [[ $built_base == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$base" >/dev/null 2>&1; fi
+}
+trap cleanup EXIT
+
+# --- the base: debootstrapped from the archive apt already uses (no registry here) ------------------------------
+if ! podman image exists "$base"; then
+  mirror=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null)
+  [[ -n $mirror ]] || mirror=$(awk '$1 == "deb" && $2 !~ /security/ {print $2; exit}' /etc/apt/sources.list 2>/dev/null)
+  mirror=${mirror:-http://deb.debian.org/debian}
+  rootfs=$(mktemp -d /tmp/contimo-rootfs.XXXXXX)
+  say "building the base $base from $mirror (debootstrap, ~35 s)"
+  if debootstrap --variant=minbase bookworm "$rootfs" "$mirror" >/tmp/contimo-debootstrap.$$.log 2>&1 &&
+     tar -C "$rootfs" -c . | podman import - "$base" >/dev/null; then
+    built_base=1
+  else
+    tail -5 /tmp/contimo-debootstrap.$$.log
+    rm -rf "$rootfs"
+    skip "cannot build a base image (debootstrap/podman import failed)"
+  fi
+  rm -rf "$rootfs" /tmp/contimo-debootstrap.$$.log
+fi
+"${run[@]}" --rm "$base" true >/dev/null 2>&1 || skip "podman cannot start a container on this machine"
+
+# --- build ---------------------------------------------------------------------------------------------------
+say "building $image from $context (compiles contimo: a few minutes)"
+t0=$(date +%s)
+# --layers=false: no intermediate images are left behind; --format docker keeps the HEALTHCHECK.
+if ! podman build --isolation chroot --network host --format docker --layers=false \
+       --build-arg BASE="$base" -f "$context/deploy/container/Containerfile" -t "$image" "$context" \
+       >/tmp/contimo-image-build.$$.log 2>&1; then
+  tail -30 /tmp/contimo-image-build.$$.log
+  rm -f /tmp/contimo-image-build.$$.log
+  echo "[container] FAIL: image build" >&2
+  exit 1
+fi
+created_image=1
+grep 'runtime packages:' /tmp/contimo-image-build.$$.log | tail -1
+rm -f /tmp/contimo-image-build.$$.log
+size=$(podman image inspect --format '{{.Size}}' "$image")
+base_size=$(podman image inspect --format '{{.Size}}' "$base")
+say "built in $(( $(date +%s) - t0 )) s; image $(( size / 1000000 )) MB (base $(( base_size / 1000000 )) MB)"
+[[ $(podman image inspect --format '{{.Config.User}}' "$image") == contimo ]] || fail "image user is not 'contimo'"
+[[ $(podman image inspect --format '{{.Config.StopSignal}}' "$image") == SIGTERM ]] || fail "STOPSIGNAL is not SIGTERM"
+
+# --- run the daemon with a mounted loopback profile and robot folder -------------------------------------------
+domain=$(( 180 + $$ % 40 ))
+if ! "${run[@]}" -d --name "$name" --ipc host \
+       -v "$root/deploy/profiles/loopback.xml:/etc/contimo/profile.xml:ro" \
+       -v "$root/deploy/robots:/etc/contimo/robots:ro" \
+       -e CONTIMO_PROFILE=/etc/contimo/profile.xml -e CONTIMO_ROBOT_DIR=/etc/contimo/robots \
+       -e CONTIMO_DOMAIN="$domain" -e CONTIMO_LOG_FORMAT=json "$image" >/dev/null; then
+  echo "[container] FAIL: cannot start the daemon container" >&2
+  exit 1
+fi
+ok=0
+for _ in $(seq 1 30); do  # bounded: ~30 x (1 s timeout)
+  if "$host_contimo" --domain "$domain" --timeout 1 ping >/dev/null 2>&1; then ok=1; break; fi
+  [[ $(podman inspect --format '{{.State.Running}}' "$name") == true ]] || break
+done
+if [[ $ok != 1 ]]; then
+  podman logs "$name" 2>&1 | tail -20
+  echo "[container] FAIL: the daemon in the container did not answer a ping from the host" >&2
+  exit 1
+fi
+say "contimod in $name answers on domain $domain"
+[[ $(podman exec "$name" id -u) != 0 ]] || fail "contimod runs as root"
+podman logs "$name" 2>/dev/null | grep -q '^{"time":.*"msg":"started: .*profile=/etc/contimo/profile.xml' ||
+  { podman logs "$name" 2>&1 | head -5; fail "no JSON start-up line naming the mounted profile on stdout"; }
+
+ik=(ik --robot cdr --position 0.075,0,-0.175 --json)
+fk=(fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939 --json)
+check_answer() {  # WHO OUTPUT-FILE
+  grep -q '"status":"ok"' "$2" && say "$1: ok" || { cat "$2"; fail "$1: no ok answer"; }
+}
+out=$(mktemp)
+"$host_contimo" --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1; check_answer "ik from the host" "$out"
+"$host_contimo" --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1; check_answer "fk from the host" "$out"
+# A second container: the client programs of the same image, over loopback and shared memory (host IPC).
+"${run[@]}" --rm --name "$client_name" --ipc host "$image" contimo --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1
+check_answer "ik from a second container" "$out"
+"${run[@]}" --rm --name "$client_name" --ipc host "$image" contimo --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1
+check_answer "fk from a second container" "$out"
+
+# --- health check: the image's own HEALTHCHECK, run by hand (no systemd timers here) ----------------------------
+health=
+for _ in $(seq 1 10); do  # bounded; a single probe may miss its 1 s when discovery is slow
+  podman healthcheck run "$name" >/dev/null 2>&1
+  health=$(podman inspect --format '{{.State.Health.Status}}' "$name" 2>/dev/null)
+  [[ $health == healthy ]] && break
+  sleep 1
+done
+[[ $health == healthy ]] && say "health check: healthy" || fail "health check: '$health', not healthy"
+
+# --- stop: SIGTERM, exit 0 within 2 s, nothing left in /dev/shm ------------------------------------------------
+pid=$(podman inspect --format '{{.State.Pid}}' "$name")
+shm=$( { grep -o '/dev/shm/[^ ]*' "/proc/$pid/maps"; ls -l "/proc/$pid/fd" | grep -o '/dev/shm/.*'; } 2>/dev/null | sort -u)
+[[ -n $shm ]] || fail "the daemon uses no /dev/shm files (shared memory transport not in use?)"
+t0=$(date +%s%N)
+podman stop -t 10 "$name" >/dev/null 2>&1
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+code=$(podman inspect --format '{{.State.ExitCode}}' "$name")
+[[ $code == 0 ]] || fail "exit status $code after SIGTERM"
+(( ms <= 2000 )) && say "stopped in $ms ms with exit status $code" || fail "stop took $ms ms (> 2000)"
+podman logs "$name" 2>/dev/null | grep -q '"msg":"stopped in' || fail "no 'stopped in' log line"
+left=()
+for f in $shm; do [[ -e $f ]] && left+=("$f"); done
+[[ ${#left[@]} == 0 ]] && say "/dev/shm: none of the daemon's $(wc -w <<<"$shm") files left" ||
+  fail "left in /dev/shm: ${left[*]}"
+rm -f "$out"
+
+if [[ $failures -gt 0 ]]; then
+  podman logs "$name" 2>&1 | tail -20
+  echo "[container] $failures check(s) failed"
+  exit 1
+fi
+say "all checks passed"

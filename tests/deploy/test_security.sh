@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# DDS Security on loopback: contimod with the secure profile and a test PKI, then clients with a valid
+# certificate, a certificate of another CA, an expired certificate and none, and an observer.
+#   test_security.sh CONTIMOD CONTIMO SECURE_PROBE WORKDIR
+# Expected: the valid client gets replies; the others get no reply (client-side timeout) or cannot even
+# create their participant; the daemon keeps serving; the observer reads status but cannot write requests.
+set -uo pipefail
+contimod=$1 contimo=$2 probe=$3 work=$4
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../.." && pwd)
+failures=0
+say() { printf '[security] %s\n' "$*"; }
+fail() { printf '[security] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+
+if ! command -v openssl >/dev/null; then
+  sudo=(); [[ $(id -u) -eq 0 ]] || sudo=(sudo)
+  say "installing openssl (needed to make the test PKI)"
+  "${sudo[@]}" apt-get update -q >/dev/null && "${sudo[@]}" apt-get install -y -q openssl >/dev/null ||
+    { echo "[security] FAIL: openssl missing and cannot be installed" >&2; exit 1; }
+fi
+
+rm -rf "$work" && mkdir -p "$work"
+pki=$work/pki
+"$root/deploy/security/make-test-pki.sh" "$pki" >/dev/null || { echo "[security] FAIL: make-test-pki.sh" >&2; exit 1; }
+domain=$(( 120 + $$ % 60 ))
+log=$work/contimod.log
+daemon=
+cleanup() {
+  if [[ -n $daemon ]] && kill -0 "$daemon" 2>/dev/null; then kill -KILL "$daemon" 2>/dev/null; fi
+}
+trap cleanup EXIT
+
+# 1. The library has the builtin plugins: a participant with the secure profile can be created at all.
+if "$probe" --profile "$pki/client/profile.xml" --domain "$domain" --check participant >"$work/probe.out" 2>&1; then
+  say "secure participant created (Fast DDS built with security)"
+else
+  cat "$work/probe.out"
+  echo "[security] FAIL: no participant with the builtin security plugins" >&2
+  exit 1
+fi
+
+# 2. The daemon with its own identity (role service).
+"$contimod" --domain "$domain" --profile "$pki/contimod/profile.xml" --stats-s 0 >"$log" 2>&1 &
+daemon=$!
+for _ in $(seq 1 100); do  # bounded: at most ~10 s for start-up
+  grep -q "contimod ready" "$log" && break
+  kill -0 "$daemon" 2>/dev/null || break
+  sleep 0.1
+done
+grep -q "contimod ready" "$log" || { cat "$log"; echo "[security] FAIL: secure contimod did not start" >&2; exit 1; }
+say "contimod (pid $daemon) serving domain $domain with DDS Security"
+
+as() {  # PROFILE TIMEOUT ARGS...: contimo as one identity; output in $work/out
+  local profile=$1 timeout=$2; shift 2
+  "$contimo" --profile "$profile" --domain "$domain" --timeout "$timeout" "$@" >"$work/out" 2>&1
+}
+client=$pki/client/profile.xml
+ok=0
+for _ in $(seq 1 10); do  # bounded: authentication handshakes take a moment after start-up
+  if as "$client" 2 ping; then ok=1; break; fi
+done
+[[ $ok == 1 ]] && say "valid motion-client: ping answered" || { cat "$work/out"; fail "valid motion-client: no ping reply"; }
+
+serving() {  # WHEN: the valid client still gets a correct ik and fk answer
+  if as "$client" 5 ik --robot cdr --position 0.075,0,-0.175 --json && grep -q '"status":"ok"' "$work/out" &&
+     as "$client" 5 fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939 --json &&
+     grep -q '"status":"ok"' "$work/out"; then
+    say "valid motion-client $1: ik and fk answered"
+  else
+    cat "$work/out"; fail "valid motion-client $1: no correct ik/fk reply"
+  fi
+  kill -0 "$daemon" 2>/dev/null || fail "contimod died ($1)"
+}
+serving "at first"
+
+refused() {  # NAME PROFILE: no reply at all within a 3 s client-side timeout
+  local name=$1 profile=$2 rc=0
+  as "$profile" 3 ik --robot cdr --position 0.075,0,-0.175 || rc=$?
+  if [[ $rc == 0 ]]; then
+    cat "$work/out"; fail "$name got a reply"
+  else
+    say "$name: refused (exit $rc: $(tr '\n' ' ' <"$work/out" | cut -c1-160))"
+  fi
+  serving "after $name"
+}
+refused "no certificate (plain loopback profile)" "$root/deploy/profiles/loopback.xml"
+refused "certificate of another CA" "$pki/other-ca/client/profile.xml"
+refused "expired certificate" "$pki/expired/profile.xml"
+
+# 3. The observer: status yes, request writer no, so no motion either.
+observer=$pki/observer/profile.xml
+if "$probe" --profile "$observer" --domain "$domain" --check status --timeout 10 >"$work/probe.out" 2>&1; then
+  say "observer: $(grep '^status' "$work/probe.out")"
+else
+  cat "$work/probe.out"; fail "observer cannot read the status topic"
+fi
+if "$probe" --profile "$observer" --domain "$domain" --check request-writer >"$work/probe.out" 2>&1; then
+  cat "$work/probe.out"; fail "observer may create a request writer"
+else
+  say "observer: $(grep '^request writer' "$work/probe.out" || tail -1 "$work/probe.out")"
+fi
+# The same probe with the motion-client identity must be allowed, or the refusal above proves nothing.
+"$probe" --profile "$client" --domain "$domain" --check request-writer >"$work/probe.out" 2>&1 ||
+  { cat "$work/probe.out"; fail "motion-client may not create a request writer"; }
+refused "observer asking for a motion" "$observer"
+
+# 4. Clean stop.
+kill -TERM "$daemon"
+rc=0
+wait "$daemon" || rc=$?
+daemon=
+[[ $rc == 0 ]] && say "contimod stopped with exit 0" || { tail -5 "$log"; fail "contimod exit status $rc"; }
+
+if [[ $failures -gt 0 ]]; then
+  echo "[security] $failures check(s) failed; daemon log: $log"
+  exit 1
+fi
+rm -rf "$pki"  # keys of a test CA: do not leave them lying around
+say "all checks passed"
