@@ -2,9 +2,11 @@
 // Where `contimo` sends its requests: the in-process solver (--local) or the daemon.
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "contimo/robot_description.hpp"
+#include "contimo/trajectory.hpp"
 #include "contimo/types.hpp"
 
 namespace contimo::cli {
@@ -21,6 +23,10 @@ class Backend {
   virtual Timed fk(const std::string& robot, const FkRequest& request) = 0;
   //! The robot's description; throws std::runtime_error if unknown.
   virtual RobotDescription describe(const std::string& robot) = 0;
+  //! A checked trajectory; throws std::runtime_error where the backend cannot plan.
+  virtual Trajectory plan(const std::string& /*robot*/, const MotionSpec& /*spec*/) {
+    throw std::runtime_error("the daemon does not serve 'plan' yet; run with --local");
+  }
 };
 
 //! In-process solver over the robots of `robot_dir`, plus `robot_file` if given (it wins on a name clash).

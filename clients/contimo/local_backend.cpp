@@ -28,6 +28,7 @@ class LocalBackend final : public Backend {
     return {std::move(s), elapsed_us(t0)};
   }
   RobotDescription describe(const std::string& robot) override { return model(robot).description(); }
+  Trajectory plan(const std::string& robot, const MotionSpec& spec) override { return plan_trajectory(model(robot), spec); }
 
  private:
   static double elapsed_us(std::chrono::steady_clock::time_point t0) {

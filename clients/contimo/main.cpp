@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "backend.hpp"
+#include "cmd_plan.hpp"
 #include "format.hpp"
 #ifdef CONTIMO_WITH_DDS
 #include "dds_backend.hpp"
@@ -113,6 +114,8 @@ int main(int argc, char** argv) {
   auto* describe = app.add_subcommand("describe", "Print the robot's parameters (SI units)");
   auto* demo = app.add_subcommand("demo", "Solve IK and FK for both shipped robots and print the results");
   for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
+  cli::PlanOptions plan_options;  // plan: trajectories (cmd_plan.cpp)
+  auto* plan = cli::add_plan_command(app, plan_options);
 #ifdef CONTIMO_WITH_DDS
   auto* status = app.add_subcommand("status", "Print the daemon's status topic (workers, queue, counts, latency)");
   auto* ping = app.add_subcommand("ping", "Exit 0 when the daemon answers within --timeout (health check)");
@@ -159,6 +162,10 @@ int main(int argc, char** argv) {
 
   try {
     if (demo->parsed()) return run_demo(*backend);
+    if (plan->parsed()) {
+      if (o.robot.empty()) throw CLI::RequiredError("--robot");
+      return cli::run_plan(*backend, o.robot, plan_options, o.json);
+    }
     if (o.robot.empty() && o.robot_file.empty()) throw CLI::RequiredError("--robot");
     if (describe->parsed()) {
       const RobotDescription d = backend->describe(o.robot);

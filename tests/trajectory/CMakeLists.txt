@@ -13,3 +13,13 @@ if(CONTIMO_BUILD_BENCHMARKS)
   add_test(NAME bench.trajectory_smoke COMMAND contimo_trajectory_bench --benchmark_min_time=0.01)
   set_tests_properties(bench.trajectory_smoke PROPERTIES LABELS "bench")
 endif()
+
+# contimo plan, run as a user would.
+add_test(NAME cli.plan_circle_json COMMAND contimo --local plan --robot planar --circle 0,0,0.05 --v-max 0.05 --a-max 0.25 --json)
+set_tests_properties(cli.plan_circle_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"ok\"")
+add_test(NAME cli.plan_refuses_singular_path COMMAND contimo --local plan --robot planar --line 0,0,-0.5:-0.09,0,-0.5)
+set_tests_properties(cli.plan_refuses_singular_path PROPERTIES PASS_REGULAR_EXPRESSION "singular at sample [0-9]+")
+add_test(NAME cli.plan_writes_plot COMMAND contimo --local plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225
+         --v-max 0.4 --a-max 4 --plot ${CMAKE_CURRENT_BINARY_DIR}/pick_and_place.svg)
+set_tests_properties(cli.plan_writes_plot PROPERTIES PASS_REGULAR_EXPRESSION "plot written to")
+set_tests_properties(cli.plan_circle_json cli.plan_refuses_singular_path cli.plan_writes_plot PROPERTIES LABELS "cli")
