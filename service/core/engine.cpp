@@ -78,9 +78,6 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
     return;
   }
   switch (request.op()) {
-    case contimo_msgs::OP_PING:
-      reply_now(request, route, received, wire::Code::ok, "");
-      return;
     case contimo_msgs::OP_DESCRIBE: {
       contimo_msgs::Reply reply;
       if (request.robot().empty()) {
@@ -104,7 +101,9 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
     default:
       break;
   }
-  if (!shared_.find(request.robot())) {
+  // Ping takes the same path as ik/fk (admission, queue, worker) without solving: its round trip is the
+  // service's floor, so "ik vs ping" isolates the solve, and a ping under overload says overloaded.
+  if (request.op() != contimo_msgs::OP_PING && !shared_.find(request.robot())) {
     reply_now(request, route, received, wire::Code::invalid_request,
               std::string(wire::to_string(request.op())) + ": unknown robot '" + request.robot() +
                   "' (known: " + known_robots(shared_) + ")");
@@ -149,6 +148,10 @@ void Engine::worker_loop(std::size_t index) {
     } else if (Clock::now() > job.deadline) {
       reply_now(job.request, job.route, job.received, wire::Code::deadline_exceeded,
                 "the deadline passed while the request was queued");
+    } else if (job.request.op() == contimo_msgs::OP_PING) {
+      reply = contimo_msgs::Reply();
+      reply.status(static_cast<int32_t>(wire::Code::ok));
+      finish(job.request, job.route, job.received, reply);
     } else {
       reply = contimo_msgs::Reply();
       solve(registry, job, reply);

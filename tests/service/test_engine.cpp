@@ -48,14 +48,19 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 Code code(const contimo_msgs::Reply& r) { return static_cast<Code>(r.status()); }
 
-TEST(Engine, PingIsAnsweredAtOnceWithoutWorkers) {
+// Ping goes through the queue and a worker like ik (a fair floor for "ik vs ping"), unsolved.
+TEST(Engine, PingIsAnsweredByAWorkerLikeIk) {
   RecordingSink sink;
-  Engine e(EngineConfig{}, sink);
+  EngineConfig cfg;
+  cfg.workers = 1;
+  Engine e(cfg, sink);
   contimo_msgs::Request r;
   r.client_id("c");
   r.request_id(7);
   r.op(contimo_msgs::OP_PING);
   e.submit(std::move(r), Route());
+  EXPECT_EQ(e.queue_depth(), 1u);  // no worker yet: queued, not answered on the intake thread
+  e.start();
   auto replies = sink.wait(1);
   ASSERT_EQ(replies.size(), 1u);
   EXPECT_EQ(code(replies[0]), Code::ok);

@@ -53,8 +53,9 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   void start();
-  //! Takes one request from the transport. Ping, describe and rejections are answered at once on the
-  //! calling thread; ik/fk are queued or answered `overloaded`. Never throws, never blocks on a solve.
+  //! Takes one request from the transport. Describe and rejections are answered at once on the calling
+  //! thread; ik/fk/ping are queued (ping is not solved) or answered `overloaded`. Never throws, never blocks
+  //! on a solve.
   void submit(contimo_msgs::Request&& request, const Route& route, Clock::time_point received = Clock::now());
   //! Stops admitting (new requests: shutting_down), drains the queue within the drain budget, answers the
   //! rest shutting_down, joins the workers. Idempotent.
