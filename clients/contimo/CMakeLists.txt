@@ -2,6 +2,9 @@ add_library(contimo_cli_core STATIC format.cpp local_backend.cpp cmd_plan.cpp sv
 target_include_directories(contimo_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajectory CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_cli_core)
+# Workspace and constrained-IK commands (cmd_workspace.cpp, cmd_constrained.cpp).
+target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp)
+target_link_libraries(contimo_cli_core PUBLIC contimo::constrained CLI11::CLI11)
 
 add_executable(contimo main.cpp)
 target_link_libraries(contimo PRIVATE contimo_cli_core CLI11::CLI11)

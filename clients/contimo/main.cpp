@@ -6,6 +6,8 @@
 
 #include "backend.hpp"
 #include "cmd_plan.hpp"
+#include "cmd_constrained.hpp"
+#include "cmd_workspace.hpp"
 #include "format.hpp"
 #ifdef CONTIMO_WITH_DDS
 #include "dds_backend.hpp"
@@ -114,6 +116,10 @@ int main(int argc, char** argv) {
   auto* describe = app.add_subcommand("describe", "Print the robot's parameters (SI units)");
   auto* demo = app.add_subcommand("demo", "Solve IK and FK for both shipped robots and print the results");
   for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
+  cli::WorkspaceOptions workspace_options;  // workspace analysis (cmd_workspace.cpp)
+  auto* workspace = cli::add_workspace_command(app, workspace_options);
+  cli::ConstrainedCliOptions constrained_options;  // ik --constrained (cmd_constrained.cpp)
+  cli::add_constrained_option(*ik, constrained_options);
   cli::PlanOptions plan_options;  // plan: trajectories (cmd_plan.cpp)
   auto* plan = cli::add_plan_command(app, plan_options);
 #ifdef CONTIMO_WITH_DDS
@@ -162,6 +168,7 @@ int main(int argc, char** argv) {
 
   try {
     if (demo->parsed()) return run_demo(*backend);
+    if (workspace->parsed()) return cli::run_workspace(*backend, o.robot, workspace_options, o.json, o.local);
     if (plan->parsed()) {
       if (o.robot.empty()) throw CLI::RequiredError("--robot");
       return cli::run_plan(*backend, o.robot, plan_options, o.json);
@@ -194,6 +201,8 @@ int main(int argc, char** argv) {
       IkRequest req;
       req.target = o.position.empty() ? parse_triple("--pose", o.pose) : parse_triple("--position", o.position);
       req.seed = seed;
+      if (constrained_options.enabled())
+        return cli::run_constrained_ik(*backend, o.robot, req, constrained_options, o.json, o.local);
       r = backend->ik(o.robot, req);
     }
     print(o, command, r);

@@ -32,3 +32,9 @@ if(CONTIMO_BUILD_BENCHMARKS)
            --benchmark_filter=Constrained|Baseline)
   set_tests_properties(constrained.bench_smoke PROPERTIES LABELS "bench")
 endif()
+
+# contimo --local, run as a user would.
+add_test(NAME cli.workspace_planar COMMAND contimo --local workspace --robot planar --resolution 0.004 --json)
+set_tests_properties(cli.workspace_planar PROPERTIES PASS_REGULAR_EXPRESSION "\"area_mm2\"" LABELS "constrained;cli")
+add_test(NAME cli.ik_constrained_nearest COMMAND contimo --local ik --robot cdr --position 0.4,0,-0.175 --constrained always --json)
+set_tests_properties(cli.ik_constrained_nearest PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"nearest_feasible\"" LABELS "constrained;cli")

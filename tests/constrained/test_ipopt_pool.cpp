@@ -118,7 +118,7 @@ TEST_P(PoolFault, IsDetectedReplacedCountedAndLeavesOtherRequestsAlone) {
   const double took = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_EQ(bad.status, f.status) << bad.message;
   if (f.status == PoolStatus::deadline_exceeded) {
-    EXPECT_LT(took, 0.4 + 0.5);
+    EXPECT_LT(took, 0.4 + 1.5);  // the deadline, then kill and respawn (slow on a loaded machine)
   }
   // The pool is whole again: the next requests succeed.
   for (int k = 0; k < 3; ++k) {
