@@ -1,7 +1,7 @@
 #pragma once
 // Levenberg-Marquardt for square systems of fixed size: Newton steps (LU of J) while they reduce the residual,
 // Marquardt-damped steps (J'J + mu diag J'J) when they do not. Every step is capped per unknown so a poor seed
-// cannot jump to a far equilibrium. Trial points are evaluated without the Jacobian.
+// cannot jump to a far equilibrium.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -25,7 +25,7 @@ LmOutcome levenberg_marquardt(Eigen::Matrix<double, N, 1>& x, Eval&& eval, const
   using Mat = Eigen::Matrix<double, N, N>;
   LmOutcome out;
   Vec r, r_trial, x_trial, h;
-  Mat J;
+  Mat J, J_trial;
   if (!eval(x, r, &J)) return out;
   out.residual = r.template lpNorm<Eigen::Infinity>();
   int trials = 0;
@@ -47,10 +47,12 @@ LmOutcome levenberg_marquardt(Eigen::Matrix<double, N, 1>& x, Eval&& eval, const
     const double scale = (h.cwiseAbs().cwiseQuotient(max_step)).maxCoeff();
     if (scale > 1.0) h /= scale;
     x_trial = x + h;
-    if (eval(x_trial, r_trial, nullptr) && r_trial.squaredNorm() < r.squaredNorm()) {
+    // The trial carries its Jacobian: most steps are accepted, and an accepted point then needs no second pass.
+    if (eval(x_trial, r_trial, &J_trial) && r_trial.squaredNorm() < r.squaredNorm()) {
       x = x_trial;
+      r = r_trial;
+      J = J_trial;
       ++out.iterations;
-      if (!eval(x, r, &J)) return out;
       out.residual = r.template lpNorm<Eigen::Infinity>();
       mu = std::max(mu * 0.1, 1e-9);
     } else {
