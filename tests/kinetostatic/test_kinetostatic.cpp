@@ -114,6 +114,30 @@ TEST_F(Kinetostatic, WarmStartConvergesInFewIterationsToTheColdAnswer) {
   EXPECT_LT((f.pose - b).norm(), 1e-11);
 }
 
+TEST_F(Kinetostatic, AFarWarmStartStillEndsAtTheColdAnswer) {
+  const KinetostaticResult far = ik(Vec3(-0.15, 0.0, -0.225), test::kilogram());
+  ASSERT_EQ(far.status, Status::ok) << far.message;
+  KinetostaticIkRequest r;
+  r.target = Vec3(0.15, 0.0, -0.175);
+  r.load = test::kilogram();
+  r.warm_start = far.state;
+  const KinetostaticResult warm = model().ik(r);
+  const KinetostaticResult cold = ik(r.target, r.load);
+  ASSERT_EQ(warm.status, Status::ok) << warm.message;
+  EXPECT_LT((warm.actuation - cold.actuation).norm(), 1e-10);
+}
+
+// MODELS.md section 2 balances forces only: an external moment is a reaction of the parallel-disk constraints.
+TEST_F(Kinetostatic, ExternalMomentIsCarriedAsAReaction) {
+  Load with = test::kilogram();
+  with.moment = Vec3(0.3, 0.0, 0.0);
+  const KinetostaticResult a = ik(Vec3(0.0, 0.15, -0.175), test::kilogram()), b = ik(Vec3(0.0, 0.15, -0.175), with);
+  ASSERT_EQ(a.status, Status::ok) << a.message;
+  ASSERT_EQ(b.status, Status::ok) << b.message;
+  EXPECT_EQ(a.actuation, b.actuation);
+  EXPECT_LT((b.constraint_moment - a.constraint_moment + with.moment).norm(), 1e-12);
+}
+
 TEST_F(Kinetostatic, ShapesRunFromSliderToPlatformWhenAsked) {
   KinetostaticIkRequest r;
   r.target = Vec3(0.0, 0.1, -0.2);
