@@ -1,4 +1,5 @@
 add_subdirectory(contimo)
+add_subdirectory(pick_and_place)
 if(CONTIMO_BUILD_SERVICE)
   # DDS client library, load tool and example applications (owned by the service work).
   foreach(dir lib load)

@@ -1,5 +1,5 @@
-add_executable(contimo_trajectory_tests test_trapezoid.cpp test_planner.cpp)
-target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory GTest::gmock GTest::gtest_main)
+add_executable(contimo_trajectory_tests test_trapezoid.cpp test_planner.cpp test_scheduler.cpp)
+target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory contimo_pnp GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_trajectory_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_trajectory_tests)
 gtest_discover_tests(contimo_trajectory_tests PROPERTIES LABELS "trajectory" DISCOVERY_TIMEOUT 30)
@@ -22,4 +22,7 @@ set_tests_properties(cli.plan_refuses_singular_path PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME cli.plan_writes_plot COMMAND contimo --local plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225
          --v-max 0.4 --a-max 4 --plot ${CMAKE_CURRENT_BINARY_DIR}/pick_and_place.svg)
 set_tests_properties(cli.plan_writes_plot PROPERTIES PASS_REGULAR_EXPRESSION "plot written to")
-set_tests_properties(cli.plan_circle_json cli.plan_refuses_singular_path cli.plan_writes_plot PROPERTIES LABELS "cli")
+add_test(NAME cli.pick_and_place_example COMMAND contimo-pick-and-place --local)
+set_tests_properties(cli.pick_and_place_example PROPERTIES PASS_REGULAR_EXPRESSION "total cycle time [0-9.]+ s, 1 refused")
+set_tests_properties(cli.plan_circle_json cli.plan_refuses_singular_path cli.plan_writes_plot cli.pick_and_place_example
+                     PROPERTIES LABELS "cli")

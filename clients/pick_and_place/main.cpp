@@ -1,0 +1,55 @@
+// contimo-pick-and-place: plans a list of pick-and-place jobs and prints the schedule.
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "contimo/robot_registry.hpp"
+#include "scheduler.hpp"
+
+int main(int argc, char** argv) {
+  using namespace contimo;
+  CLI::App app{"contimo-pick-and-place: plans pick-and-place jobs (several in flight) and prints the schedule:\n"
+               "per-job start and duration, total cycle time, and every refused job with its reason. SI units."};
+  std::string jobs_file = std::string(CONTIMO_PNP_EXAMPLE), robot_dir;
+  std::size_t in_flight = 4;
+  bool json = false, local = false, strict = false;
+  app.add_option("--jobs", jobs_file, "Job list (JSON; see clients/pick_and_place/README.md)")->capture_default_str();
+  app.add_option("--in-flight", in_flight, "Plans requested at once")->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_flag("--local", local, "Plan in this process (the daemon's plan operation is not wired yet)");
+  app.add_option("--robot-dir", robot_dir, "Directory of robot files (default: the shipped robots)");
+  app.add_flag("--json", json, "Print the schedule as one JSON object");
+  app.add_flag("--strict", strict, "Exit 1 when any job is refused (default: only when all are)");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::ifstream in(jobs_file);
+    if (!in) throw std::runtime_error(jobs_file + ": cannot be opened");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    pnp::JobList list;
+    try {
+      list = pnp::parse_jobs(buf.str());
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(jobs_file + ": " + e.what());
+    }
+    if (!local) {
+      std::cerr << "contimo-pick-and-place: the daemon does not serve 'plan' yet; run with --local\n";
+      return 2;
+    }
+    const RobotRegistry robots = RobotRegistry::load_directory(robot_dir.empty() ? default_robot_dir() : robot_dir);
+    const RobotModel* model = robots.find(list.robot);
+    if (!model) throw std::runtime_error("unknown robot '" + list.robot + "'");
+    // In process: each plan on its own thread (the solver is immutable and thread-safe; no Ipopt here).
+    const pnp::PlanFn plan = [model](const std::string&, const MotionSpec& spec) {
+      return std::async(std::launch::async, [model, spec] { return plan_trajectory(*model, spec); });
+    };
+    const pnp::Schedule s = pnp::schedule(list, plan, in_flight);
+    std::cout << (json ? pnp::schedule_json(list, s) + "\n" : pnp::schedule_text(list, s));
+    const bool failed = strict ? s.refused > 0 : s.refused == static_cast<int>(s.jobs.size());
+    return failed ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "contimo-pick-and-place: " << e.what() << "\n";
+    return 3;
+  }
+}
