@@ -168,12 +168,10 @@ TEST_P(ConstrainedIkTest, BadInputIsRejectedBeforeIpoptRuns) {
   EXPECT_FALSE(c.used_ipopt);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedRobots, ConstrainedIkTest, ::testing::Values("cdr", "planar"));
-
-TEST(ConstrainedIkPlanar, MinimumSingularityMeasureIsKept) {
-  const RobotModel& m = robot("planar");
+TEST_P(ConstrainedIkTest, MinimumSingularityMeasureIsKept) {
+  const RobotModel& m = robot(GetParam());
   ConstrainedIkRequest r;
-  r.target = Vec3(0.0, 0.0, 0.0);
+  r.target = interior_targets(m).front();
   r.policy = ConstrainedPolicy::always;
   const double free_measure = m.ik(IkRequest{r.target, std::nullopt}).singularity.min_b;
   r.options.min_singularity = std::min(0.95, free_measure + 0.1);  // above what the target itself offers
@@ -182,6 +180,8 @@ TEST(ConstrainedIkPlanar, MinimumSingularityMeasureIsKept) {
   EXPECT_GE(c.solution.singularity.min_b, r.options.min_singularity - 1e-6);
   EXPECT_GT(c.distance, 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedRobots, ConstrainedIkTest, ::testing::Values("cdr", "planar"));
 
 }  // namespace
 }  // namespace contimo

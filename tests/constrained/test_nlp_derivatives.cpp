@@ -35,7 +35,7 @@ void check(const NlpProblem& p, const Eigen::VectorXd& x) {
   }
 }
 
-TEST(NlpDerivatives, CdrMatchesFiniteDifferencesWithInterference) {
+TEST(NlpDerivatives, CdrMatchesFiniteDifferencesWithInterferenceAndSingularity) {
   auto m = load("cdr");
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> q(0.2, 0.48), w(-1.2, 1.2), pos(-0.1, 0.1);
@@ -44,8 +44,10 @@ TEST(NlpDerivatives, CdrMatchesFiniteDifferencesWithInterference) {
     r.target = Vec3(pos(rng), pos(rng), -0.2);
     r.seed = Vec3(q(rng), q(rng), q(rng));
     r.options.seed_weight = 0.3;  // large, so the seed term is checked too
+    r.options.min_singularity = 0.05;
     Eigen::VectorXd x(12);
     x << pos(rng), pos(rng), -0.2, q(rng), q(rng), q(rng), w(rng), w(rng), w(rng), w(rng), w(rng), w(rng);
+    if (k == 0) x.segment<6>(6) *= 1e-3;  // nearly straight translators: the measure is smooth at theta = 0
     check(*make_cdr_problem(m->description().cdr(), r, x), x);
   }
 }

@@ -102,3 +102,47 @@ inline double tube_clearance(const CdrParams& p, const TubeAxis& i, const TubeAx
 }
 
 }  // namespace contimo::cdr
+
+namespace contimo::cdr {
+
+//! d/dt [dsinc(t)/t] / t, finite at 0.
+inline double ddsinc_over_t_over_t(double t) {
+  const double t2 = t * t;
+  if (std::abs(t) < 0.2) return 1.0 / 15.0 + t2 * (-1.0 / 210.0 + t2 * (1.0 / 7560.0 - t2 / 498960.0));
+  return (-t2 * std::sin(t) - 3.0 * t * std::cos(t) + 3.0 * std::sin(t)) / (t2 * t2 * t);
+}
+//! d^2/dt^2 [(1 - cos t)/t] / t, finite at 0.
+inline double d2versinc_over_t(double t) {
+  const double t2 = t * t;
+  if (std::abs(t) < 0.1) return -0.25 + t2 * (1.0 / 36.0 + t2 * (-1.0 / 960.0 + t2 / 50400.0));
+  return (t2 * std::cos(t) - 2.0 * t * std::sin(t) + 2.0 * (1.0 - std::cos(t))) / (t2 * t2);
+}
+//! d^2/dt^2 [sin(t)/t].
+inline double d2sinc(double t) {
+  const double t2 = t * t;
+  if (std::abs(t) < 0.05) return -1.0 / 3.0 + t2 * (1.0 / 10.0 + t2 * (-1.0 / 168.0 + t2 / 6480.0));
+  return (-t2 * std::sin(t) - 2.0 * t * std::cos(t) + 2.0 * std::sin(t)) / (t2 * t);
+}
+
+//! The chain's normalised serial measure b = -n . u (n: unit normal of the reach surface, as the Newton solver's
+//! B), written in w so it is smooth at theta = 0, and its gradient with respect to w.
+inline double serial_measure(const CdrParams& p, const Chain& c, const Vec2& w, Eigen::RowVector2d* grad = nullptr) {
+  const double L = p.joint_length, D = p.tube_length, t = w.norm();
+  const double g = 2 * L * arc::dsinc_over_t(t) - D * arc::sinc(t);          // h'(t) / t
+  const double rho1 = 2 * L * arc::dversinc(t) + D * std::cos(t);            // rho'(t)
+  const Vec2 u = c.u.head<2>();
+  const double uz = c.u.z(), wu = w.dot(u);
+  const double N = g * wu + rho1 * uz, Dn = std::sqrt(g * g * t * t + rho1 * rho1);
+  const double b = -N / Dn;
+  if (grad) {
+    const double g1 = 2 * L * ddsinc_over_t_over_t(t) - D * arc::dsinc_over_t(t);  // g'(t) / t
+    const double rho2 = 2 * L * d2versinc_over_t(t) - D * arc::sinc(t);            // rho''(t) / t
+    const double h2 = 2 * L * d2sinc(t) - D * std::cos(t);                         // h''(t)
+    const Eigen::RowVector2d dN = g * u.transpose() + (g1 * wu + rho2 * uz) * w.transpose();
+    const Eigen::RowVector2d dD = (g * h2 + rho1 * rho2) / Dn * w.transpose();
+    *grad = -dN / Dn + N / (Dn * Dn) * dD;
+  }
+  return b;
+}
+
+}  // namespace contimo::cdr

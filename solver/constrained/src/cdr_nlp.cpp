@@ -11,7 +11,7 @@ class CdrProblem final : public NlpProblem {
   CdrProblem(const CdrParams& p, const ConstrainedIkRequest& r, VectorXd start)
       : p_(p), chains_(cdr::chains(p)), target_(r.target), seed_(r.seed.value_or(start.segment<3>(3))),
         seed_weight_(r.seed ? r.options.seed_weight : 0.0), interference_(r.options.interference),
-        start_(std::move(start)) {
+        min_singularity_(r.options.min_singularity), start_(std::move(start)) {
     for (int i = 0; i < 3; ++i) {
       for (int k = 0; k < 3; ++k) {  // closure row 3i+k: P_k, q_i, w_i
         structure_.emplace_back(3 * i + k, k);
@@ -28,10 +28,15 @@ class CdrProblem final : public NlpProblem {
       for (int k = 0; k < 3; ++k)
         for (int c : {kPairs[k][0], kPairs[k][1]})
           for (int v : {3 + c, 6 + 2 * c, 7 + 2 * c}) structure_.emplace_back(12 + k, v);
+    if (min_singularity_ > 0.0)
+      for (int i = 0; i < 3; ++i) {
+        structure_.emplace_back(sing_row() + i, 6 + 2 * i);
+        structure_.emplace_back(sing_row() + i, 7 + 2 * i);
+      }
   }
 
   int n() const override { return 12; }
-  int m() const override { return interference_ ? 15 : 12; }
+  int m() const override { return sing_row() + (min_singularity_ > 0.0 ? 3 : 0); }
 
   void bounds(VectorXd& xl, VectorXd& xu, VectorXd& gl, VectorXd& gu) const override {
     xl = VectorXd::Constant(12, -1e20);
@@ -43,6 +48,10 @@ class CdrProblem final : public NlpProblem {
     gl.segment<3>(9).setZero();
     gu.segment<3>(9).setConstant(p_.max_bending * p_.max_bending);
     if (interference_) gu.segment<3>(12).setConstant(1e20);
+    if (min_singularity_ > 0.0) {
+      gl.segment<3>(sing_row()).setConstant(min_singularity_ * min_singularity_);
+      gu.segment<3>(sing_row()).setConstant(1e20);
+    }
   }
   VectorXd start() const override { return start_; }
 
@@ -77,11 +86,13 @@ class CdrProblem final : public NlpProblem {
   std::string constraint_name(int i) const override {
     if (i < 9) return "closure of chain " + std::to_string(i / 3 + 1);
     if (i < 12) return "bending " + std::to_string(i - 8);
+    if (i >= sing_row()) return "singularity " + std::to_string(i - sing_row() + 1);
     return "interference " + std::to_string(kPairs[i - 12][0] + 1) + "-" + std::to_string(kPairs[i - 12][1] + 1);
   }
 
  private:
   static constexpr int kPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  int sing_row() const { return interference_ ? 15 : 12; }
 
   void eval(const VectorXd& x, VectorXd* g, Eigen::MatrixXd* J) const {
     const Vec3 P = x.head<3>();
@@ -103,6 +114,13 @@ class CdrProblem final : public NlpProblem {
         J->block<1, 2>(9 + i, 6 + 2 * i) = 2.0 * w.transpose();
       }
       if (interference_) axes[static_cast<std::size_t>(i)] = cdr::tube_axis(p_, c, q, w);
+      if (min_singularity_ > 0.0) {
+        // b^2 >= s^2: the measure's sign is fixed within a working mode, its size is what matters.
+        Eigen::RowVector2d gb;
+        const double b = cdr::serial_measure(p_, c, w, J ? &gb : nullptr);
+        if (g) (*g)(sing_row() + i) = b * b;
+        if (J) J->block<1, 2>(sing_row() + i, 6 + 2 * i) = 2.0 * b * gb;
+      }
     }
     if (!interference_) return;
     for (int k = 0; k < 3; ++k) {
@@ -125,6 +143,7 @@ class CdrProblem final : public NlpProblem {
   Vec3 target_, seed_;
   double seed_weight_;
   bool interference_;
+  double min_singularity_;
   VectorXd start_;
   std::vector<std::pair<int, int>> structure_;
 };

@@ -60,7 +60,7 @@ double violations(const NlpProblem& p, const VectorXd& x, std::vector<ActiveCons
 
 // Constraints the NLP has beyond the Newton solver's limits, checked at a Newton solution.
 bool extra_constraints_hold(const RobotModel& m, const Solution& s, const ConstrainedOptions& o) {
-  if (m.type() == RobotType::cdr) return !o.interference || tube_clearance(m, s).minCoeff() >= 0.0;
+  if (m.type() == RobotType::cdr && o.interference && tube_clearance(m, s).minCoeff() < 0.0) return false;
   // Same measure as the NLP: the smallest normalised |B_ii|.
   return !(o.min_singularity > 0.0) || s.singularity.min_b >= o.min_singularity;
 }
@@ -115,11 +115,6 @@ ConstrainedIkResult ConstrainedIk::solve(const ConstrainedIkRequest& r) const {
     sol.status = Status::invalid_request;
     sol.message = "constrained IK needs a finite target and seed, tolerance > 0, seed_weight >= 0, "
                   "min_singularity in [0, 1) and max_iterations > 0";
-    return out;
-  }
-  if (model_.type() == RobotType::cdr && o.min_singularity > 0.0) {
-    sol.status = Status::invalid_request;
-    sol.message = "min_singularity is implemented for the planar robot only";
     return out;
   }
   const Solution newton = model_.ik(IkRequest{r.target, r.seed});

@@ -12,7 +12,8 @@ namespace contimo::constrained {
 constexpr double kLengthScale = 0.01;
 
 //! CDR. Variables: P (3), q (3), w_1..w_3 bending vectors (6). Constraints: chain closure C_i(q_i, w_i) = P +
-//! r_i (9), |w_i|^2 <= theta_max^2 (3), tube clearance >= 0 for pairs 1-2, 1-3, 2-3 (3, when enabled).
+//! r_i (9), |w_i|^2 <= theta_max^2 (3), tube clearance >= 0 for pairs 1-2, 1-3, 2-3 (3, when enabled), and with
+//! min_singularity > 0 the squared normalised serial measure b_i^2 >= s^2 (3).
 //! `start`: a consistent configuration (P, q, w) to begin from.
 std::unique_ptr<NlpProblem> make_cdr_problem(const CdrParams& p, const ConstrainedIkRequest& request,
                                              const Eigen::VectorXd& start);

@@ -28,7 +28,7 @@ struct ConstrainedOptions {
   double tolerance = 1e-6;      //!< target met (status ok) when the remaining distance is below this [m]
   double seed_weight = 1e-8;    //!< weight of |actuation - seed|^2 against |pose - target|^2
   bool interference = true;     //!< CDR: keep the tubes' axes at least a tube diameter apart
-  double min_singularity = 0.0; //!< planar: keep every normalised |B_ii| (serial measure) above this; 0: off
+  double min_singularity = 0.0; //!< keep every chain's normalised |B_ii| (serial measure) above this; 0: off
   int max_iterations = 300;     //!< Ipopt iterations
 };
 
