@@ -84,22 +84,27 @@ void ReplyRouter::loop() {
   }
 }
 
+// Entities are created and deleted without routes_mutex_ held: a reply write (holding it shared) can run on
+// a Fast DDS receive thread that holds locks create/delete_datawriter need (lock-order inversion, TSan).
 void ReplyRouter::apply(const Command& c) {
-  std::unique_lock<std::shared_mutex> lock(routes_mutex_);
   switch (c.kind) {
     case Command::add: {
-      auto it = routes_.find(c.client_id);
-      if (it != routes_.end()) {  // a QoS change, or a second reader on the same client's topic
-        auto& rs = it->second.readers;
-        if (std::find(rs.begin(), rs.end(), c.reader) == rs.end()) rs.push_back(c.reader);
-        return;
+      {
+        std::unique_lock<std::shared_mutex> lock(routes_mutex_);
+        auto it = routes_.find(c.client_id);
+        if (it != routes_.end()) {  // a QoS change, or a second reader on the same client's topic
+          auto& rs = it->second.readers;
+          if (std::find(rs.begin(), rs.end(), c.reader) == rs.end()) rs.push_back(c.reader);
+          return;
+        }
+        if (routes_.size() >= capacity_) {
+          if (refused_.fetch_add(1, std::memory_order_relaxed) % 100 == 0)
+            spdlog::warn("reply routes full ({} clients): client {} gets no replies (--max-clients)", capacity_,
+                         c.client_id);
+          return;
+        }
       }
-      if (routes_.size() >= capacity_) {
-        if (refused_.fetch_add(1, std::memory_order_relaxed) % 100 == 0)
-          spdlog::warn("reply routes full ({} clients): client {} gets no replies (--max-clients)", capacity_,
-                       c.client_id);
-        return;
-      }
+      // Only this thread adds routes, so the client is still absent when the writer exists.
       Route r;
       r.readers.push_back(c.reader);
       r.topic = participant_.create_topic(wire::reply_topic_for(c.client_id), type_name_, fdds::TOPIC_QOS_DEFAULT);
@@ -111,35 +116,54 @@ void ReplyRouter::apply(const Command& c) {
         spdlog::error("cannot create the reply writer of client {}", c.client_id);
         return;
       }
+      std::unique_lock<std::shared_mutex> lock(routes_mutex_);
       routes_.emplace(c.client_id, r);
       return;
     }
-    case Command::remove_reader:
+    case Command::remove_reader: {
+      std::unique_lock<std::shared_mutex> lock(routes_mutex_);
       for (auto it = routes_.begin(); it != routes_.end(); ++it) {
         auto& rs = it->second.readers;
         const auto r = std::find(rs.begin(), rs.end(), c.reader);
         if (r == rs.end()) continue;
         rs.erase(r);
-        if (rs.empty()) erase(it);
+        if (rs.empty()) {
+          const Route gone = it->second;
+          routes_.erase(it);
+          lock.unlock();  // no write uses it any more: the unique lock waited for every writer
+          destroy(gone);
+        }
         return;
       }
       return;
+    }
     case Command::check_unmatched: {
-      auto it = routes_.find(c.client_id);
+      fdds::DataWriter* writer = nullptr;
+      {
+        std::shared_lock<std::shared_mutex> lock(routes_mutex_);
+        auto it = routes_.find(c.client_id);
+        if (it == routes_.end()) return;
+        writer = it->second.writer;  // only this thread deletes writers: valid below
+      }
       fdds::PublicationMatchedStatus s;
-      if (it != routes_.end() && it->second.writer->get_publication_matched_status(s) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
-          s.current_count == 0)
-        erase(it);
+      if (writer->get_publication_matched_status(s) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK ||
+          s.current_count != 0)
+        return;
+      std::unique_lock<std::shared_mutex> lock(routes_mutex_);
+      auto it = routes_.find(c.client_id);
+      const Route gone = it->second;
+      routes_.erase(it);
+      lock.unlock();
+      destroy(gone);
       return;
     }
   }
 }
 
-void ReplyRouter::erase(std::unordered_map<std::string, Route>::iterator it) {
-  it->second.writer->set_listener(nullptr);
-  publisher_.delete_datawriter(it->second.writer);
-  participant_.delete_topic(it->second.topic);
-  routes_.erase(it);
+void ReplyRouter::destroy(const Route& r) {
+  r.writer->set_listener(nullptr);
+  publisher_.delete_datawriter(r.writer);
+  participant_.delete_topic(r.topic);
 }
 
 void ReplyRouter::stop() {
@@ -150,8 +174,12 @@ void ReplyRouter::stop() {
   }
   commands_cv_.notify_all();
   if (thread_.joinable()) thread_.join();
-  std::unique_lock<std::shared_mutex> lock(routes_mutex_);
-  while (!routes_.empty()) erase(routes_.begin());
+  std::unordered_map<std::string, Route> all;
+  {
+    std::unique_lock<std::shared_mutex> lock(routes_mutex_);
+    all.swap(routes_);
+  }
+  for (auto& [id, r] : all) destroy(r);
 }
 
 }  // namespace contimo::service

@@ -65,7 +65,7 @@ class ReplyRouter final : public eprosima::fastdds::dds::DataWriterListener {
   void push(Command c);
   void loop();
   void apply(const Command& c);
-  void erase(std::unordered_map<std::string, Route>::iterator it);
+  void destroy(const Route& r);
 
   eprosima::fastdds::dds::DomainParticipant& participant_;
   eprosima::fastdds::dds::Publisher& publisher_;

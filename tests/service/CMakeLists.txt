@@ -2,7 +2,11 @@
 add_executable(test_service_engine test_engine.cpp)
 target_link_libraries(test_service_engine PRIVATE contimo_service_core GTest::gtest_main)
 contimo_target_options(test_service_engine)
-gtest_discover_tests(test_service_engine PROPERTIES LABELS service TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+# TSan reads its suppressions (Fast DDS internals only, see tsan.supp) from here; other builds ignore it.
+# Child processes (contimod, check clients) inherit the environment.
+set(CONTIMO_SERVICE_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+gtest_discover_tests(test_service_engine DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 add_executable(contimo_check_client check_client.cpp)
 target_link_libraries(contimo_check_client PRIVATE contimo::client CLI11::CLI11)
@@ -15,6 +19,6 @@ target_compile_definitions(test_service_e2e PRIVATE CONTIMOD_PATH="$<TARGET_FILE
 add_dependencies(test_service_e2e contimod contimo_check_client)
 contimo_target_options(test_service_e2e)
 # Each test starts its own daemon on its own domain; RUN_SERIAL keeps the /dev/shm check meaningful.
-gtest_discover_tests(test_service_e2e PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30
-                     ENVIRONMENT "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
-set_property(TARGET test_service_engine APPEND PROPERTY TSAN_SUPP ${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp)
+# (DISCOVERY_TIMEOUT is an option of gtest_discover_tests: after PROPERTIES it swallowed ENVIRONMENT.)
+gtest_discover_tests(test_service_e2e DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
