@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "dds_service.hpp"
+#include "json_log.hpp"
 
 namespace {
 
@@ -15,7 +16,7 @@ void setup_logging(const std::string& level, const std::string& format) {
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(level));
   if (format == "json")
-    spdlog::set_pattern(R"({"time":"%Y-%m-%dT%H:%M:%S.%f%z","level":"%l","pid":%P,"msg":"%v"})");
+    spdlog::set_formatter(contimo::service::make_json_formatter());
   else
     spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ contimod[%P] %v");
 }

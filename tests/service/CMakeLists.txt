@@ -8,6 +8,11 @@ set(CONTIMO_SERVICE_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_D
 gtest_discover_tests(test_service_engine DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+add_executable(test_service_json_log test_json_log.cpp)
+target_link_libraries(test_service_json_log PRIVATE contimo_daemon nlohmann_json::nlohmann_json GTest::gtest_main)
+contimo_target_options(test_service_json_log)
+gtest_discover_tests(test_service_json_log DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 30)
+
 add_executable(contimo_check_client check_client.cpp)
 target_link_libraries(contimo_check_client PRIVATE contimo::client CLI11::CLI11)
 contimo_target_options(contimo_check_client)
