@@ -63,6 +63,7 @@ std::string to_json(const std::string& robot, const std::string& command, const 
   j["bending_angle"] = vec(s.bending_angle);
   j["bending_plane"] = vec(s.bending_plane);
   j["jacobian"] = mat(s.jacobian);
+  j["inverse_jacobian"] = mat(s.inverse_jacobian);
   j["compliance"] = mat(s.compliance);
   if (s.limit.kind != LimitKind::none)
     j["limit"] = {{"kind", to_string(s.limit.kind)}, {"chain", s.limit.chain + 1}, {"value", s.limit.value},

@@ -138,6 +138,29 @@ TEST_F(Kinetostatic, ExternalMomentIsCarriedAsAReaction) {
   EXPECT_LT((b.constraint_moment - a.constraint_moment + with.moment).norm(), 1e-12);
 }
 
+TEST_F(Kinetostatic, ActuationOutsideItsRangeIsALimitViolationWithTheSolution) {
+  const KinetostaticResult s = ik(Vec3(0.0, 0.0, 0.05), test::kilogram());  // above the reach of q <= 490 mm
+  ASSERT_EQ(s.status, Status::limit_violation) << s.message;
+  EXPECT_EQ(s.limit.kind, LimitKind::actuation);
+  EXPECT_GT(s.actuation.maxCoeff(), model().description().cdr().q_max);
+  EXPECT_LT(s.residual.force, 1e-9);  // still an equilibrium
+  EXPECT_LT((s.jacobian * s.inverse_jacobian - Mat3::Identity()).norm(), 1e-9);
+  EXPECT_THAT(s.message, HasSubstr("outside"));
+}
+
+TEST_F(Kinetostatic, JacobianIsTheDerivativeOfTheForwardProblem) {
+  const KinetostaticResult s = ik(Vec3(0.1, 0.1, -0.2), test::kilogram());
+  ASSERT_EQ(s.status, Status::ok) << s.message;
+  Mat3 fd;
+  const double h = 1e-6;
+  for (int k = 0; k < 3; ++k) {
+    const KinetostaticResult a = fk(s.actuation + h * Vec3::Unit(k), test::kilogram(), s.state);
+    const KinetostaticResult b = fk(s.actuation - h * Vec3::Unit(k), test::kilogram(), s.state);
+    fd.col(k) = (a.pose - b.pose) / (2 * h);
+  }
+  EXPECT_LT((fd - s.jacobian).norm(), 1e-6 * s.jacobian.norm()) << "fd\n" << fd << "\nmodel\n" << s.jacobian;
+}
+
 TEST_F(Kinetostatic, ShapesRunFromSliderToPlatformWhenAsked) {
   KinetostaticIkRequest r;
   r.target = Vec3(0.0, 0.1, -0.2);

@@ -337,6 +337,10 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, boo
   const Eigen::Matrix<double, 15, 6> dz = -Jz.partialPivLu().solve(rhs);
   out.jacobian = dz.block<3, 3>(12, 0);
   out.compliance = dz.block<3, 3>(12, 3);
+  // And with q free: dq/dP = -(dR/dz_ik)^-1 dR/dP.
+  for (int k = 0; k < 15; ++k) Jz.col(k) = J.col(free_index(Mode::ik, k));
+  const Eigen::Matrix<double, 15, 3> dzp = -Jz.partialPivLu().solve(J.middleCols<3>(15));
+  out.inverse_jacobian = dzp.bottomRows<3>();
 }
 
 }  // namespace contimo

@@ -74,6 +74,7 @@ struct KinetostaticResult {
   Vec3 bending_angle = Vec3::Zero();  //!< per translator: PJ bending (tube inclination) [rad]
   Vec3 bending_plane = Vec3::Zero();  //!< azimuth of each bending plane [rad]
   Mat3 jacobian = Mat3::Zero();       //!< dP/dq at constant load [-]
+  Mat3 inverse_jacobian = Mat3::Zero();  //!< dq/dP at constant load [-]
   Mat3 compliance = Mat3::Zero();     //!< dP/dF of the platform force at constant q [m/N]
   std::array<TranslatorResult, 3> translators;
   Vec3 constraint_moment = Vec3::Zero();  //!< moment the parallel-disk constraints apply to hold the platform's orientation [N m]
