@@ -40,13 +40,16 @@ services:
     depends_on:
       contimod: { condition: service_healthy }
 
-  # PENDING: the pick-and-place scheduler example (clients/pick_and_place/) does not exist yet. When it is
-  # built, the image contains contimo-pick-and-place (cmake --install puts every client in /opt/contimo/bin)
-  # and `docker compose --profile examples up` starts it. Until then this service fails at start-up with
-  # "contimo-pick-and-place: not found", which is why it sits behind a compose profile.
+  # PENDING: contimo-pick-and-place (clients/pick_and_place/) is in the image since it was committed, but it
+  # plans in-process only (--local): the daemon's `plan` operation is not wired yet, so it does not talk to
+  # contimod. It runs once over the mounted job list and exits. It sits behind the compose profile `examples`
+  # (`docker compose --profile examples up`); drop --local when it asks the daemon.
   pick-and-place:
     <<: *contimo
     profiles: ["examples"]
-    command: ["contimo-pick-and-place", "--domain", "7"]
+    command: ["contimo-pick-and-place", "--local", "--jobs", "/etc/contimo/jobs.json"]
+    volumes:
+      - ../../clients/pick_and_place/jobs.example.json:/etc/contimo/jobs.json:ro
+    restart: "no"
     depends_on:
       contimod: { condition: service_healthy }

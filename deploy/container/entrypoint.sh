@@ -32,6 +32,8 @@ case "$cmd" in
     has_flag --domain "$@" || args+=(--domain "${CONTIMO_DOMAIN:-0}")
     has_flag --log-format "$@" || args+=(--log-format "${CONTIMO_LOG_FORMAT:-text}")
     has_flag --log-level "$@" || args+=(--log-level "${CONTIMO_LOG_LEVEL:-info}")
+    # contimod reads CONTIMO_PROFILE itself, but as a flag the start-up log line names the file in use.
+    if [[ -n ${CONTIMO_PROFILE:-} ]] && ! has_flag --profile "$@"; then args+=(--profile "$CONTIMO_PROFILE"); fi
     if [[ -n ${CONTIMO_CONFIG:-} ]] && ! has_flag --config "$@"; then args+=(--config "$CONTIMO_CONFIG"); fi
     # One stream for the container's log: spdlog writes to stderr, Fast DDS to stdout.
     exec 2>&1

@@ -43,6 +43,7 @@ make_cell() {  # DIR ORG: CA, governance
   mkdir -p "$dir/ca"
   if [[ ! -f $dir/ca/ca.pem ]]; then
     openssl ecparam -name prime256v1 -genkey -noout -out "$dir/ca/ca.key" 2>/dev/null
+    chmod 600 "$dir/ca/ca.key"
     openssl req -x509 -new -key "$dir/ca/ca.key" -sha256 -days 730 -subj "$(subject_dn "$org" "$org CA")" \
       -out "$dir/ca/ca.pem"
   fi

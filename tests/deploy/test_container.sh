@@ -7,7 +7,7 @@
 #   CONTIMO_CONTAINER_KEEP=1 (keep the test image afterwards).
 # Exit 77 (CTest: skipped) only when this machine cannot start containers at all.
 set -uo pipefail
-host_contimo=$1
+host_contimo_exe=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 context=${CONTIMO_CONTAINER_CONTEXT:-$root}
@@ -38,7 +38,8 @@ fi
 run=(podman --runtime runc run --network host --ulimit nofile=1024:1024 --ulimit nproc=4096:4096)
 built_base=0 created_image=0
 cleanup() {
-  podman rm -f -t 0 "$name" "$client_name" >/dev/null 2>&1
+  podman rm -f -t 0 "$name" "$name-secure" "$client_name" >/dev/null 2>&1
+  [[ -n ${pki:-} ]] && rm -rf "$pki"
   if [[ $created_image == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$image" >/dev/null 2>&1; fi
   if [[ $built_base == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$base" >/dev/null 2>&1; fi
 }
@@ -85,6 +86,12 @@ say "built in $(( $(date +%s) - t0 )) s; image $(( size / 1000000 )) MB (base $(
 [[ $(podman image inspect --format '{{.Config.StopSignal}}' "$image") == SIGTERM ]] || fail "STOPSIGNAL is not SIGTERM"
 
 # --- run the daemon with a mounted loopback profile and robot folder -------------------------------------------
+# Fast DDS 2.9 creates its shared-memory segments with mode 0644, so across a shared /dev/shm (--ipc host) all
+# participants must run as the same user: the host client runs as the image's user, as a real host client
+# must (or the container runs with --user of the host's client).
+uid=$("${run[@]}" --rm "$image" id -u 2>/dev/null) || uid=
+[[ $uid =~ ^[0-9]+$ && $uid != 0 ]] || { echo "[container] FAIL: cannot read the image's uid ('$uid')" >&2; exit 1; }
+host_contimo() { setpriv --reuid="$uid" --regid="$uid" --clear-groups "$host_contimo_exe" "$@"; }
 domain=$(( 180 + $$ % 40 ))
 if ! "${run[@]}" -d --name "$name" --ipc host \
        -v "$root/deploy/profiles/loopback.xml:/etc/contimo/profile.xml:ro" \
@@ -96,7 +103,7 @@ if ! "${run[@]}" -d --name "$name" --ipc host \
 fi
 ok=0
 for _ in $(seq 1 30); do  # bounded: ~30 x (1 s timeout)
-  if "$host_contimo" --domain "$domain" --timeout 1 ping >/dev/null 2>&1; then ok=1; break; fi
+  if host_contimo --domain "$domain" --timeout 1 ping >/dev/null 2>&1; then ok=1; break; fi
   [[ $(podman inspect --format '{{.State.Running}}' "$name") == true ]] || break
 done
 if [[ $ok != 1 ]]; then
@@ -115,8 +122,8 @@ check_answer() {  # WHO OUTPUT-FILE
   grep -q '"status":"ok"' "$2" && say "$1: ok" || { cat "$2"; fail "$1: no ok answer"; }
 }
 out=$(mktemp)
-"$host_contimo" --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1; check_answer "ik from the host" "$out"
-"$host_contimo" --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1; check_answer "fk from the host" "$out"
+host_contimo --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1; check_answer "ik from the host" "$out"
+host_contimo --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1; check_answer "fk from the host" "$out"
 # A second container: the client programs of the same image, over loopback and shared memory (host IPC).
 "${run[@]}" --rm --name "$client_name" --ipc host "$image" contimo --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1
 check_answer "ik from a second container" "$out"
@@ -148,6 +155,61 @@ left=()
 for f in $shm; do [[ -e $f ]] && left+=("$f"); done
 [[ ${#left[@]} == 0 ]] && say "/dev/shm: none of the daemon's $(wc -w <<<"$shm") files left" ||
   fail "left in /dev/shm: ${left[*]}"
+
+# --- the same image with DDS Security: the cell mounted, the shipped secure profile -----------------------------
+if command -v openssl >/dev/null; then
+  pki=$(mktemp -d /tmp/contimo-container-pki.XXXXXX)
+  secure_name=$name-secure
+  "$root/deploy/security/make-test-pki.sh" "$pki" >/dev/null || fail "make-test-pki.sh"
+  # The health check's own identity (motion-client: the daemon's service identity may not send pings).
+  sed 's#/etc/contimo/security/identity/#/etc/contimo/health-identity/#g' "$root/deploy/profiles/secure.xml" \
+    >"$pki/health-profile.xml"
+  # The keys are 0600; the container user (uid 10001) must own the ones it reads.
+  chown -R 10001 "$pki/contimod" "$pki/client"
+  chmod 755 "$pki"  # mktemp's 0700 would keep the container user out of the mounted cell
+  mkdir -p "$pki/identity"  # mount point of the daemon's identity inside the read-only cell mount
+  chmod 644 "$pki/health-profile.xml"
+  if "${run[@]}" -d --name "$secure_name" --ipc host \
+       -v "$pki:/etc/contimo/security:ro" -v "$pki/contimod:/etc/contimo/security/identity:ro" \
+       -v "$pki/client:/etc/contimo/health-identity:ro" -v "$pki/health-profile.xml:/etc/contimo/health.xml:ro" \
+       -e CONTIMO_PROFILE=/opt/contimo/share/contimo/profiles/secure.xml -e CONTIMO_HEALTH_PROFILE=/etc/contimo/health.xml \
+       -e CONTIMO_DOMAIN="$domain" "$image" >/dev/null; then
+    ok=0
+    for _ in $(seq 1 15); do  # bounded: start-up plus authentication
+      if host_contimo --profile "$pki/client/profile.xml" --domain "$domain" --timeout 2 ping >/dev/null 2>&1; then ok=1; break; fi
+      [[ $(podman inspect --format '{{.State.Running}}' "$secure_name") == true ]] || break
+    done
+    if [[ $ok == 1 ]]; then
+      host_contimo --profile "$pki/client/profile.xml" --domain "$domain" --timeout 5 "${ik[@]}" >"$out" 2>&1
+      check_answer "secure container: ik from the host with the client certificate" "$out"
+      if host_contimo --domain "$domain" --timeout 3 "${ik[@]}" >"$out" 2>&1; then
+        fail "secure container answered a client without a certificate"
+      else
+        say "secure container: a client without a certificate gets no reply"
+      fi
+      health=
+      for _ in $(seq 1 10); do  # bounded, as above
+        podman healthcheck run "$secure_name" >/dev/null 2>&1
+        health=$(podman inspect --format '{{.State.Health.Status}}' "$secure_name" 2>/dev/null)
+        [[ $health == healthy ]] && break
+        sleep 1
+      done
+      [[ $health == healthy ]] && say "secure container: health check healthy" || fail "secure container: health '$health'"
+    else
+      podman logs "$secure_name" 2>&1 | tail -10
+      fail "secure container: no ping reply with the client certificate"
+    fi
+    podman stop -t 10 "$secure_name" >/dev/null 2>&1
+    code=$(podman inspect --format '{{.State.ExitCode}}' "$secure_name")
+    [[ $code == 0 ]] && say "secure container: exit status 0" || fail "secure container: exit status $code"
+    podman rm -f "$secure_name" >/dev/null 2>&1
+  else
+    fail "cannot start the secure daemon container"
+  fi
+  rm -rf "$pki"
+else
+  say "openssl missing: secure container checks not run"
+fi
 rm -f "$out"
 
 if [[ $failures -gt 0 ]]; then
