@@ -30,6 +30,17 @@
           <transport_id>contimo_udp_loopback</transport_id>
         </userTransports>
         <builtin>
+          <!-- Short-lived clients (contimo ping, scripts): announce fast at start (10 x 20 ms instead of
+               5 x 100 ms) so discovery does not wait for a period when a first packet is missed under load;
+               a 5 s lease frees a killed client's reply writer in the daemon within seconds. -->
+          <discovery_config>
+            <initialAnnouncements>
+              <count>10</count>
+              <period><sec>0</sec><nanosec>20000000</nanosec></period>
+            </initialAnnouncements>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator>
               <udpv4>

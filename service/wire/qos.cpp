@@ -33,9 +33,16 @@ void status(Qos& q) {
 
 }  // namespace
 
+//! A sample sent before the other side matched this writer is repaired on the next heartbeat: 100 ms, not
+//! Fast DDS's 3 s, so a first request or reply caught in discovery is late by at most that much.
+void fast_heartbeat(DataWriterQos& q) {
+  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000u);
+}
+
 DataWriterQos request_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   request_reply(q);
+  fast_heartbeat(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
   return q;
 }
@@ -47,6 +54,7 @@ DataReaderQos request_reader_qos() {
 DataWriterQos reply_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   request_reply(q);
+  fast_heartbeat(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
   q.resource_limits().allocated_samples = 8;  // one writer per client: start small
   // No filter slots: replies are routed by topic, and Fast DDS 2.9.1's writer-side filter evaluation crashed

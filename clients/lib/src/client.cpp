@@ -58,6 +58,9 @@ std::string make_client_id() {
   return (h.empty() ? "host" : h) + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tail;
 }
 
+//! Marks handshake pings' request ids.
+constexpr uint64_t probe_bit = uint64_t{1} << 63;
+
 Result immediate(Code code, std::string message) {
   Result r;
   r.code = code;
@@ -195,7 +198,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       }
       auto it = pending.find(reply.request_id());
       if (it == pending.end()) {
-        ++counters.late;  // (or a handshake ping answered after its timeout)
+        if (!(reply.request_id() & probe_bit)) ++counters.late;  // a retried handshake's answer is not late
         continue;
       }
       if (!(info.related_sample_identity == it->second.identity)) {
@@ -247,6 +250,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       if (is_ready) return true;
     }
     std::lock_guard<std::mutex> hs(handshake_mutex);
+    Millis probe_wait(50);
     for (;;) {
       {
         std::lock_guard<std::mutex> lock(match_mutex);
@@ -255,8 +259,10 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       if (!wait_matched(deadline)) return false;
       const auto now = Clock::now();
       if (now >= deadline) return false;
+      // Short first tries: a probe lost in discovery is retried soon, within a 1 s health check.
       CallOptions o;
-      o.timeout = std::min(Millis(250), std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
+      o.timeout = std::min(probe_wait, std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
+      probe_wait = std::min(probe_wait * 2, Millis(400));
       contimo_msgs::Request ping;
       ping.op(contimo_msgs::OP_PING);
       Result r = send(std::move(ping), o, true).get();
@@ -274,7 +280,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     request.model(o.model);
     request.deadline_ns(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(o.deadline).count()));
     std::lock_guard<std::mutex> lock(mutex);
-    const uint64_t id = ++next_id;
+    const uint64_t id = ++next_id | (probe ? probe_bit : 0);
     request.request_id(id);
     const auto sent = Clock::now();
     request.sent_ns(now_ns());
