@@ -167,6 +167,7 @@ TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
   ASSERT_TRUE(b.wait_for_service(client::Millis(10000)));
   ReplyTopicSpy spy(domain, b.client_id());
   ASSERT_TRUE(spy.wait_matched(client::Millis(10000)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // late answers of retried handshakes are in
   const uint64_t b_before = b.counters().received;
   for (int batch = 0; batch < 3; ++batch) {  // 100 in flight: below the daemon's queue capacity
     std::vector<std::future<client::Result>> calls;
@@ -176,7 +177,9 @@ TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
   EXPECT_EQ(b.ping().code, Code::ok);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // anything misdelivered would have arrived
   EXPECT_EQ(b.counters().received - b_before, 1u) << "B's reader took samples that were not its replies";
-  EXPECT_EQ(a.counters().received, a.counters().replies + 1);  // + the handshake ping
+  const client::Counters ka = a.counters();
+  EXPECT_GE(ka.received, ka.replies + 1);  // + at least one handshake ping
+  EXPECT_LE(ka.received, ka.replies + ka.probes);
   const auto [samples, foreign] = spy.take(b.client_id());
   EXPECT_EQ(foreign, 0) << "replies of client A were delivered on B's reply topic";
   EXPECT_LE(samples, 1);  // B's ping (if the spy matched the writer before it)

@@ -302,7 +302,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       return f;
     }
     p.identity = params.sample_identity();
-    if (!probe) ++counters.sent;
+    ++(probe ? counters.probes : counters.sent);
     return f;
   }
 

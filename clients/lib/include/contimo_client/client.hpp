@@ -48,6 +48,7 @@ struct Result {
 struct Counters {
   uint64_t received = 0;   //!< reply samples this client's reader took (its own, handshakes included)
   uint64_t sent = 0;
+  uint64_t probes = 0;     //!< handshake pings sent (not in sent/replies/lost/late)
   uint64_t replies = 0;    //!< matched to a pending call
   uint64_t lost = 0;       //!< calls that timed out
   uint64_t late = 0;       //!< replies that arrived after their call timed out
