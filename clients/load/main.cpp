@@ -28,7 +28,7 @@ struct Options {
   std::string mix = "ik=4,ping=1";
   std::string robot = "cdr";
   int timeout_ms = 2000;
-  int warmup = 200;
+  int warmup = 2000;  // per client: enough for the DDS histories and pools to reach their steady size
   int domain = 0;
   std::string profile;
   bool json = false, warm_start = true;

@@ -56,7 +56,12 @@ DataWriterQos reply_writer_qos() {
   request_reply(q);
   fast_heartbeat(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
-  q.resource_limits().allocated_samples = 8;  // one writer per client: start small
+  // One writer per client: start small, and keep at most 512 replies (acknowledged ones stay in a KEEP_LAST
+  // history until pushed out, so the depth is what a client's writer holds in steady state).
+  q.resource_limits().allocated_samples = 8;
+  q.history().depth = 512;
+  q.resource_limits().max_samples = 512;
+  q.resource_limits().max_samples_per_instance = 512;
   // No filter slots: replies are routed by topic, and Fast DDS 2.9.1's writer-side filter evaluation crashed
   // when a filtered reader left (SIGSEGV in ReaderFilterCollection).
   q.writer_resource_limits().reader_filters_allocation = eprosima::fastrtps::ResourceLimitedContainerConfig(0, 0, 0);
