@@ -76,7 +76,7 @@ std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra 
 //! A DDS domain of this test process: other test runs (other build folders, CI) share the machine, and a fixed
 //! domain would let their daemons answer ours. ctest runs each test in its own process.
 int test_domain() {
-  static const int d = 10 + static_cast<int>(getpid() % 220);
+  static const int d = 10 + static_cast<int>(getpid() % 150);  // 10..159: clear of older fixed test domains
   return d;
 }
 
