@@ -8,6 +8,7 @@
 #   deploy/setup.sh bench      ... then run the solver benchmarks
 #   deploy/setup.sh --sanitize test   the same in an ASan/UBSan build (folder build-asan)
 #   deploy/setup.sh --tsan test       the same in a ThreadSanitizer build (folder build-tsan)
+#   deploy/setup.sh --no-service ...  leave out the DDS daemon and clients (solver, features and CLI only)
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -21,8 +22,9 @@ for arg in "$@"; do
     --sanitize) build=${CONTIMO_BUILD_DIR:-$root/build-asan}; cmake_args+=(-DCONTIMO_SANITIZE=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
     --tsan) build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
     --werror) cmake_args+=(-DCONTIMO_WERROR=ON) ;;
+    --no-service) cmake_args+=(-DCONTIMO_BUILD_SERVICE=OFF) ;;
     build|demo|test|bench) action=$arg ;;
-    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set /p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "setup.sh: unknown argument '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
