@@ -36,7 +36,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  coinor-libipopt-dev
+  coinor-libipopt-dev liblapack-dev libblas-dev libgfortran-12-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   procps
 )
