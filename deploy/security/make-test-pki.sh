@@ -120,8 +120,8 @@ make_identity() {  # CELLDIR ORG NAME ROLE [expired]
   local cell=$1 org=$2 name=$3 role=$4 when=${5:-} dir=$1/$3
   local -a pub sub
   case "$role" in
-    service)       pub=(contimo_reply contimo_status); sub=(contimo_request) ;;
-    motion-client) pub=(contimo_request); sub=(contimo_reply contimo_status) ;;
+    service)       pub=("contimo_reply/*" contimo_status); sub=(contimo_request) ;;  # one reply topic per client
+    motion-client) pub=(contimo_request); sub=("contimo_reply/*" contimo_status) ;;
     observer)      pub=(); sub=(contimo_status) ;;
     *) echo "make-test-pki: unknown role '$role' (service, motion-client, observer)" >&2; exit 2 ;;
   esac
