@@ -21,6 +21,10 @@
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
 
+// ASan: Fast DDS 2.9.1's RTPSReader destructor frees with the wrong size (new-delete-type-mismatch inside
+// libfastrtps on every delete_datareader): that one check is off in the test processes; all others stay on.
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+
 namespace {
 
 using namespace contimo;
@@ -68,6 +72,7 @@ class Process {
 };
 
 std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
+  setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);  // the daemon child (see __asan_default_options)
   std::vector<std::string> a = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "warn"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
