@@ -30,6 +30,7 @@ CdrModel::CdrModel(RobotDescription description)
   const double ca = std::cos(p_.inclination);
   sin_alpha_ = std::sin(p_.inclination);
   inv_sin_alpha_ = 1.0 / sin_alpha_;
+  bending_cells_ = static_cast<int>(std::ceil(p_.max_bending / (kPi / kGrid))) + 1;
   for (int i = 0; i < 3; ++i) {
     Chain& ch = chains_[static_cast<std::size_t>(i)];
     const double b = p_.azimuth[static_cast<std::size_t>(i)];
@@ -62,14 +63,16 @@ double CdrModel::chain_residual(const Vec3& c, const Chain& ch, double theta, do
 }
 
 int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations,
-                          const double* q_seed) const {
+                          Search search, double q_seed) const {
   const Chain& ch = chains_[static_cast<std::size_t>(i)];
   const Eigen::Vector2d uxy = ch.u.head<2>();
   // Grid values are arithmetic only (h and rho^2 precomputed), computed in one vectorisable pass:
   // F_k = |c_xy - q_k u_xy|^2 - rho_k^2 with q_k = (c_z + h_k) / sin(alpha).
   const double c2 = c.head<2>().squaredNorm(), cu = -2.0 * c.head<2>().dot(uxy), u2 = uxy.squaredNorm();
+  // Within the bending limit (plus a cell, so a root just past it is seen) the scan is about half as long.
+  const int cells = search == Search::bending_range ? std::min(kGrid, bending_cells_) : kGrid;
   std::array<double, kGrid + 1> values;
-  for (std::size_t k = 0; k <= kGrid; ++k) {
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(cells); ++k) {
     const double q = (c.z() + grid_h_[k]) * inv_sin_alpha_;
     values[k] = c2 + q * (cu + q * u2) - grid_rho2_[k];
   }
@@ -77,14 +80,14 @@ int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>
   auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
   std::array<double, kMaxRoots> thetas;
   int n = 0;
-  if (q_seed) {
+  if (search == Search::near_seed) {
     // The seed's bending angle from its slider height: h(theta) = q sin(alpha) - c_z, h decreasing on [0, pi].
-    const double h_seed = *q_seed * sin_alpha_ - c.z();
+    const double h_seed = q_seed * sin_alpha_ - c.z();
     int k = 0;
     while (k < kGrid && grid_h_[static_cast<std::size_t>(k + 1)] > h_seed) ++k;
     n = scan_roots_near(0.0, kPi, kGrid, grid_f, f, kPi * (k + 0.5) / kGrid, thetas.data(), iterations);
   } else {
-    n = scan_roots(0.0, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
+    n = scan_roots(0.0, kPi * cells / kGrid, cells, grid_f, f, thetas.data(), kMaxRoots, iterations);
   }
   for (int r = 0; r < n; ++r) {
     const double t = thetas[static_cast<std::size_t>(r)];
@@ -102,13 +105,15 @@ void CdrModel::do_ik(const IkRequest& request, Solution& out) const {
   for (int i = 0; i < 3; ++i) {
     const Chain& ch = chains_[static_cast<std::size_t>(i)];
     const Vec3 c = request.target + ch.attach;
-    // Warm: only the roots next to the seed; if none of them is feasible, every root is looked at.
+    // Warm: the roots next to the seed; cold: those within the bending limit. If none of them is feasible,
+    // every root on [0, pi] is looked at, so a limit violation reports the nearest infeasible one.
     int n = 0, best = -1;
     bool best_feasible = false;
-    for (const bool local : {true, false}) {
-      if (local && !request.seed) continue;
-      const double q_seed = request.seed ? (*request.seed)(i) : 0.0;
-      n = chain_roots(i, c, roots, &out.iterations, local ? &q_seed : nullptr);
+    const double q_seed = request.seed ? (*request.seed)(i) : 0.0;
+    for (const Search search : {Search::near_seed, Search::bending_range, Search::everywhere}) {
+      if (search == Search::near_seed && !request.seed) continue;
+      if (search == Search::bending_range && request.seed) continue;
+      n = chain_roots(i, c, roots, &out.iterations, search, q_seed);
       best = -1;
       best_feasible = false;
       double best_score = 0.0;

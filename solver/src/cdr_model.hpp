@@ -22,10 +22,12 @@ class CdrModel final : public RobotModel {
     double theta, q;
   };
   static constexpr int kMaxRoots = 8;
-  //! Roots of chain i for platform attachment point c (theta in [0, pi]); returns their count. With a seed
-  //! slider position, only the nearest root on each side of it (0 when none is near: scan all then).
+  //! Where to look for roots: next to a seed only, within the bending limit, or on all of [0, pi].
+  enum class Search { near_seed, bending_range, everywhere };
+  //! Roots of chain i for platform attachment point c; returns their count. near_seed: the nearest root on each
+  //! side of `q_seed` (0 when none is near).
   int chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations = nullptr,
-                  const double* q_seed = nullptr) const;
+                  Search search = Search::everywhere, double q_seed = 0.0) const;
 
  protected:
   void do_ik(const IkRequest& request, Solution& out) const override;
@@ -51,6 +53,7 @@ class CdrModel final : public RobotModel {
   const CdrParams& p_;
   std::array<Chain, 3> chains_;
   double sin_alpha_, inv_sin_alpha_;
+  int bending_cells_ = kGrid;  // grid cells covering [0, max bending] and one more
   std::array<double, kGrid + 1> grid_rho_{}, grid_h_{}, grid_rho2_{};
 };
 

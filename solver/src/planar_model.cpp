@@ -43,6 +43,9 @@ PlanarModel::PlanarModel(RobotDescription description)
     c.rot = rotation(p_.chain_orientation[i]);
     c.platform = p_.platform_radius * Vec2(std::cos(p_.platform_angle[i]), std::sin(p_.platform_angle[i]));
   }
+  const double dt = 2.0 * kPi / kGrid;
+  bending_lo_ = std::max(0, static_cast<int>(std::floor((kPi - p_.max_bending) / dt)) - 1);
+  bending_hi_ = std::min(kGrid, static_cast<int>(std::ceil((kPi + p_.max_bending) / dt)) + 1);
   for (int i = 0; i < 3; ++i) {
     Grid& g = grid_[static_cast<std::size_t>(i)];
     for (std::size_t k = 0; k <= kGrid; ++k) {
@@ -70,22 +73,25 @@ Vec2 PlanarModel::joint_p(int i, const Vec3& pose, Vec2* dp) const {
 }
 
 int PlanarModel::chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations,
-                             const double* theta_seed) const {
+                             Search search, double theta_seed) const {
   const double l2 = p_.link_length * p_.link_length;
   // F_k = |p - M_k|^2 - l^2 = |p|^2 - 2 p.M_k + |M_k|^2 - l^2, in one vectorisable pass over the grid.
   const auto& g = grid_[static_cast<std::size_t>(i)];
   const double base = p.squaredNorm() - l2, px = -2.0 * p.x(), py = -2.0 * p.y();
+  // Within the bending limit the scan covers about half the grid.
+  const int lo = search == Search::bending_range ? bending_lo_ : 0, hi = search == Search::bending_range ? bending_hi_ : kGrid;
   std::array<double, kGrid + 1> values;
-  for (std::size_t k = 0; k <= kGrid; ++k) values[k] = base + px * g.x[k] + py * g.y[k] + g.norm2[k];
-  auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
+  for (std::size_t k = static_cast<std::size_t>(lo); k <= static_cast<std::size_t>(hi); ++k)
+    values[k] = base + px * g.x[k] + py * g.y[k] + g.norm2[k];
+  auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k + lo)]; };
   auto f = [&](double t, double* df) {
     Vec2 dm;
     const Vec2 m = joint_m(i, t, &dm);
     *df = -2.0 * (p - m).dot(dm);
     return (p - m).squaredNorm() - l2;
   };
-  if (theta_seed) return scan_roots_near(-kPi, kPi, kGrid, grid_f, f, *theta_seed, thetas.data(), iterations);
-  return scan_roots(-kPi, kPi, kGrid, grid_f, f, thetas.data(), kMaxRoots, iterations);
+  if (search == Search::near_seed) return scan_roots_near(-kPi, kPi, kGrid, grid_f, f, theta_seed, thetas.data(), iterations);
+  return scan_roots(grid_theta(lo, kGrid), grid_theta(hi, kGrid), hi - lo, grid_f, f, thetas.data(), kMaxRoots, iterations);
 }
 
 void PlanarModel::passive_angles(int i, double theta, const Vec3& pose, double& at_m, double& at_p) const {
@@ -104,16 +110,18 @@ void PlanarModel::do_ik(const IkRequest& request, Solution& out) const {
   Status status = Status::ok;
   for (int i = 0; i < 3; ++i) {
     const Vec2 p = joint_p(i, request.target);
-    // Warm: only the roots next to the seed; if none of them is feasible, every root is looked at.
+    // Warm: the roots next to the seed; cold: those within the bending limit. If none of them is feasible,
+    // every root on [-pi, pi] is looked at, so a limit violation reports the nearest infeasible one.
     int n = 0, best = -1;
     bool best_feasible = false;
     LimitInfo best_limit;
     double best_dl = 0.0;
-    for (const bool local : {true, false}) {
-      if (local && !request.seed) continue;
-      const double dl_seed = request.seed ? (*request.seed)(i) : 0.0;
-      const double theta_seed = map_.kappa(dl_seed) * p_.segment_length;
-      n = chain_roots(i, p, thetas, &out.iterations, local ? &theta_seed : nullptr);
+    const double dl_seed = request.seed ? (*request.seed)(i) : 0.0;
+    const double theta_seed = map_.kappa(dl_seed) * p_.segment_length;
+    for (const Search search : {Search::near_seed, Search::bending_range, Search::everywhere}) {
+      if (search == Search::near_seed && !request.seed) continue;
+      if (search == Search::bending_range && request.seed) continue;
+      n = chain_roots(i, p, thetas, &out.iterations, search, theta_seed);
       best = -1;
       best_feasible = false;
       double best_score = 0.0;

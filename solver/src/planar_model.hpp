@@ -19,10 +19,12 @@ class PlanarModel final : public RobotModel {
   Vec2 joint_p(int i, const Vec3& pose, Vec2* dp_dphi = nullptr) const;
 
   static constexpr int kMaxRoots = 8;
-  //! Bending angles in [-pi, pi] that put M_i at link length from p; returns their count. With a seed
-  //! angle, only the nearest root on each side of it (0 when none is near: scan all then).
+  //! Where to look for roots: next to a seed only, within the bending limit, or on all of [-pi, pi].
+  enum class Search { near_seed, bending_range, everywhere };
+  //! Bending angles that put M_i at link length from p; returns their count. near_seed: the nearest root on
+  //! each side of `theta_seed` (0 when none is near).
   int chain_roots(int i, const Vec2& p, std::array<double, kMaxRoots>& thetas, int* iterations = nullptr,
-                  const double* theta_seed = nullptr) const;
+                  Search search = Search::everywhere, double theta_seed = 0.0) const;
 
   const ActuatorMap& actuator() const { return map_; }
 
@@ -51,6 +53,7 @@ class PlanarModel final : public RobotModel {
     std::array<double, kGrid + 1> x, y, norm2;
   };
   std::array<Grid, 3> grid_;
+  int bending_lo_ = 0, bending_hi_ = kGrid;  // grid cells covering [-max bending, max bending], one more each side
 };
 
 }  // namespace contimo

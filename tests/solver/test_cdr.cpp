@@ -100,8 +100,11 @@ TEST_F(Cdr, EveryRootOfAChainClosesIt) {
   const Vec3 target(0.05, -0.02, -0.19);
   for (int i = 0; i < 3; ++i) {
     const Solution s = ik(target);
-    const int n = cdr.chain_roots(i, target + Vec3(0.02 * std::cos(2.0943951023931953 * i), 0.02 * std::sin(2.0943951023931953 * i), 0), roots);
-    EXPECT_EQ(n, s.roots_per_chain[static_cast<std::size_t>(i)]);
+    const Vec3 c = target + Vec3(0.02 * std::cos(2.0943951023931953 * i), 0.02 * std::sin(2.0943951023931953 * i), 0);
+    // A cold IK reports the roots within the bending limit; the full scan may find more beyond it.
+    EXPECT_EQ(cdr.chain_roots(i, c, roots, nullptr, CdrModel::Search::bending_range), s.roots_per_chain[static_cast<std::size_t>(i)]);
+    const int n = cdr.chain_roots(i, c, roots);
+    EXPECT_GE(n, s.roots_per_chain[static_cast<std::size_t>(i)]);
     for (int r = 0; r < n; ++r) {
       const CdrModel::Reach reach = cdr.reach(roots[static_cast<std::size_t>(r)].theta);
       EXPECT_GE(roots[static_cast<std::size_t>(r)].theta, 0.0);

@@ -42,7 +42,11 @@ TEST_F(Planar, HomePoseIsSymmetric) {
     EXPECT_NEAR(s.passive_angles[static_cast<std::size_t>(i)], s.passive_angles[0], 1e-12);
     EXPECT_NEAR(s.passive_angles[static_cast<std::size_t>(3 + i)], s.passive_angles[3], 1e-12);
   }
-  EXPECT_EQ(s.roots_per_chain, (std::array<int, 3>{2, 2, 2}));
+  // One working mode within +-90 deg bending; the full scan finds the second one beyond it.
+  EXPECT_EQ(s.roots_per_chain, (std::array<int, 3>{1, 1, 1}));
+  const auto& planar = dynamic_cast<const PlanarModel&>(*model);
+  std::array<double, PlanarModel::kMaxRoots> thetas;
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(planar.chain_roots(i, planar.joint_p(i, Vec3::Zero()), thetas), 2);
 }
 
 TEST_F(Planar, SeedSelectsTheWorkingModeNearestToIt) {

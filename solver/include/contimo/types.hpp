@@ -94,7 +94,8 @@ struct Solution {
   Mat3 b = Mat3::Zero();         //!< dh/d(actuation variable): CDR q, planar kappa (MODELS.md)
   Singularity singularity;
 
-  std::array<int, 3> roots_per_chain{};  //!< IK: roots found per chain, in and out of limits (cold: all of them; warm: those next to the seed); FK: 1
+  std::array<int, 3> roots_per_chain{};  //!< IK: roots found per chain (warm: next to the seed; cold: within the bending limit; every root on the
+                                         //!< bending interval when none of those is feasible); FK: 1
   int iterations = 0;    //!< Newton steps (IK: root refinements summed over chains)
   double residual = 0.0;  //!< largest constraint error at the solution [m]
   LimitInfo limit;
