@@ -1,4 +1,4 @@
-add_library(contimo_cli_core STATIC format.cpp local_backend.cpp cmd_plan.cpp svg_plot.cpp)
+add_library(contimo_cli_core STATIC text_util.cpp format.cpp local_backend.cpp cmd_plan.cpp svg_plot.cpp)
 target_include_directories(contimo_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajectory CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_cli_core)

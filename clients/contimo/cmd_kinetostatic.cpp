@@ -8,6 +8,7 @@
 
 #include "contimo/kinetostatic.hpp"
 #include "contimo/robot_registry.hpp"
+#include "text_util.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -15,28 +16,6 @@ namespace {
 using nlohmann::json;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-Vec3 triple(const std::string& option, const std::string& text) {
-  std::stringstream in(text);
-  std::string item;
-  Vec3 v;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n == 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
-    try {
-      std::size_t used = 0;
-      v(n) = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError(option, "'" + item + "' is not a number (in '" + text + "')");
-    }
-    ++n;
-  }
-  if (n != 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
-  return v;
-}
-
-json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-json mat(const Mat3& m) { return json::array({vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}); }
 
 RobotDescription find_robot(const KinetostaticRun& run) {
   if (!run.robot_file.empty()) {
@@ -58,28 +37,28 @@ std::string to_json(const std::string& robot, const std::string& command, const 
   j["model"] = "kinetostatic";
   j["status"] = to_string(s.status);
   j["message"] = s.message;
-  j["position"] = vec(s.pose);
-  j["actuation"] = vec(s.actuation);
-  j["bending_angle"] = vec(s.bending_angle);
-  j["bending_plane"] = vec(s.bending_plane);
-  j["jacobian"] = mat(s.jacobian);
-  j["inverse_jacobian"] = mat(s.inverse_jacobian);
-  j["compliance"] = mat(s.compliance);
+  j["position"] = json_vec(s.pose);
+  j["actuation"] = json_vec(s.actuation);
+  j["bending_angle"] = json_vec(s.bending_angle);
+  j["bending_plane"] = json_vec(s.bending_plane);
+  j["jacobian"] = json_mat(s.jacobian);
+  j["inverse_jacobian"] = json_mat(s.inverse_jacobian);
+  j["compliance"] = json_mat(s.compliance);
   if (s.limit.kind != LimitKind::none)
     j["limit"] = {{"kind", to_string(s.limit.kind)}, {"chain", s.limit.chain + 1}, {"value", s.limit.value},
                   {"lower", s.limit.lower},          {"upper", s.limit.upper}};
-  j["load"] = {{"force", vec(load.force)}, {"moment", vec(load.moment)}, {"gravity", load.gravity}};
+  j["load"] = {{"force", json_vec(load.force)}, {"moment", json_vec(load.moment)}, {"gravity", load.gravity}};
   json tips = json::array(), reactions = json::array(), shapes = json::array();
   for (const TranslatorResult& t : s.translators) {
-    tips.push_back({{"force", vec(t.tip_force)}, {"moment", vec(t.tip_moment)}});
-    reactions.push_back(vec(t.base_moment));
+    tips.push_back({{"force", json_vec(t.tip_force)}, {"moment", json_vec(t.tip_moment)}});
+    reactions.push_back(json_vec(t.base_moment));
     json shape = json::array();
-    for (const Vec3& p : t.shape) shape.push_back(vec(p));
+    for (const Vec3& p : t.shape) shape.push_back(json_vec(p));
     shapes.push_back(shape);
   }
   j["tip_wrench"] = tips;
   j["reaction_moments"] = reactions;
-  j["constraint_moment"] = vec(s.constraint_moment);
+  j["constraint_moment"] = json_vec(s.constraint_moment);
   if (!s.translators[0].shape.empty()) j["shapes"] = shapes;
   j["equilibrium_residual"] = {{"position", s.residual.position}, {"tangent", s.residual.tangent}, {"force", s.residual.force}};
   j["residual"] = s.residual.position;
@@ -90,16 +69,6 @@ std::string to_json(const std::string& robot, const std::string& command, const 
   return j.dump();
 }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-std::string row(const Vec3& v, const char* format, double scale = 1.0) {
-  std::string out;
-  for (int i = 0; i < 3; ++i) out += (i ? "  " : "") + fmt(format, v(i) * scale);
-  return out;
-}
 
 std::string to_text(const std::string& robot, const std::string& command, const KinetostaticResult& s, double us) {
   std::ostringstream o;
@@ -146,9 +115,9 @@ int run_if_kinetostatic(const KinetostaticCli& k, const KinetostaticRun& run) {
     }
     Load load;
     load.gravity = !k.no_gravity;
-    if (!k.load.empty()) load.force = triple("--load", k.load);
-    if (!k.moment.empty()) load.moment = triple("--moment", k.moment);
-    if (!k.gravity_direction.empty()) load.gravity_direction = triple("--gravity-direction", k.gravity_direction);
+    if (!k.load.empty()) load.force = parse_triple("--load", k.load);
+    if (!k.moment.empty()) load.moment = parse_triple("--moment", k.moment);
+    if (!k.gravity_direction.empty()) load.gravity_direction = parse_triple("--gravity-direction", k.gravity_direction);
     const RobotDescription d = find_robot(run);
     const KinetostaticModel model(d);
     if (d.type != RobotType::cdr) {  // the model's own invalid_request says why
@@ -163,13 +132,13 @@ int run_if_kinetostatic(const KinetostaticCli& k, const KinetostaticRun& run) {
     KinetostaticResult s;
     if (run.inverse) {
       KinetostaticIkRequest r;
-      r.target = triple("--position", run.point);
+      r.target = parse_triple("--position", run.point);
       r.load = load;
       r.sample_shapes = k.shapes;
       s = model.ik(r);
     } else {
       KinetostaticFkRequest r;
-      r.actuation = triple("--actuation", run.point);
+      r.actuation = parse_triple("--actuation", run.point);
       r.load = load;
       r.sample_shapes = k.shapes;
       s = model.fk(r);

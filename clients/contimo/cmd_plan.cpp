@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "svg_plot.hpp"
+#include "text_util.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -72,8 +73,6 @@ MotionSpec build_spec(const PlanOptions& o) {
   return spec;
 }
 
-nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
 void print_json(const std::string& robot, const Trajectory& t) {
   nlohmann::json j;
   j["robot"] = robot;
@@ -83,12 +82,12 @@ void print_json(const std::string& robot, const Trajectory& t) {
   j["duration"] = t.duration;
   j["length"] = t.length;
   if (t.failure != CheckKind::none)
-    j["failure"] = {{"kind", to_string(t.failure)}, {"sample", t.failed_sample}, {"time", t.failed_time}, {"pose", vec(t.failed_pose)}};
+    j["failure"] = {{"kind", to_string(t.failure)}, {"sample", t.failed_sample}, {"time", t.failed_time}, {"pose", json_vec(t.failed_pose)}};
   nlohmann::json samples = nlohmann::json::array();
   for (const auto& s : t.samples)
-    samples.push_back({{"t", s.t}, {"segment", s.segment}, {"s", s.s}, {"v", s.v}, {"a", s.a}, {"pose", vec(s.pose)},
-                       {"actuation", vec(s.actuation)}, {"actuation_velocity", vec(s.actuation_velocity)},
-                       {"bending_angle", vec(s.bending_angle)}, {"singularity", s.singularity}});
+    samples.push_back({{"t", s.t}, {"segment", s.segment}, {"s", s.s}, {"v", s.v}, {"a", s.a}, {"pose", json_vec(s.pose)},
+                       {"actuation", json_vec(s.actuation)}, {"actuation_velocity", json_vec(s.actuation_velocity)},
+                       {"bending_angle", json_vec(s.bending_angle)}, {"singularity", s.singularity}});
   j["samples"] = samples;
   std::cout << j.dump() << std::endl;
 }

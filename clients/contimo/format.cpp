@@ -1,4 +1,5 @@
 #include "format.hpp"
+#include "text_util.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -11,20 +12,6 @@ namespace {
 using nlohmann::json;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-json mat(const Mat3& m) { return json::array({vec(m.row(0)), vec(m.row(1)), vec(m.row(2))}); }
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
-std::string row(const Vec3& v, const char* format, double scale = 1.0) {
-  std::string out;
-  for (int i = 0; i < 3; ++i) out += (i ? "  " : "") + fmt(format, v(i) * scale);
-  return out;
-}
 
 }  // namespace
 
@@ -36,16 +23,16 @@ std::string solution_json(const std::string& robot, const std::string& command, 
   j["status"] = to_string(s.status);
   j["message"] = s.message;
   const bool cdr = s.robot == RobotType::cdr;
-  j[cdr ? "position" : "pose"] = vec(s.pose);
-  j["actuation"] = vec(s.actuation);
-  j["bending_angle"] = vec(s.bending_angle);
+  j[cdr ? "position" : "pose"] = json_vec(s.pose);
+  j["actuation"] = json_vec(s.actuation);
+  j["bending_angle"] = json_vec(s.bending_angle);
   if (cdr) {
-    j["bending_plane"] = vec(s.bending_plane);
+    j["bending_plane"] = json_vec(s.bending_plane);
   } else {
-    j["curvature"] = vec(s.curvature);
+    j["curvature"] = json_vec(s.curvature);
     j["passive_angles"] = s.passive_angles;
   }
-  j["jacobian"] = mat(s.jacobian);
+  j["jacobian"] = json_mat(s.jacobian);
   j["singularity"] = {{"inverse_condition_a", s.singularity.inverse_condition_a},
                       {"min_b", s.singularity.min_b},
                       {"det_a_sign", s.singularity.det_a_sign},

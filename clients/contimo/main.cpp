@@ -9,6 +9,7 @@
 #include "cmd_constrained.hpp"
 #include "cmd_workspace.hpp"
 #include "format.hpp"
+#include "text_util.hpp"
 #ifdef CONTIMO_WITH_DDS
 #include "dds_backend.hpp"
 #endif
@@ -20,26 +21,7 @@ namespace {
 
 using namespace contimo;
 
-//! Parses "a,b,c" into three finite numbers; throws CLI::ValidationError naming the option.
-Vec3 parse_triple(const std::string& option, const std::string& text) {
-  std::stringstream in(text);
-  std::string item;
-  Vec3 v;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n == 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
-    try {
-      std::size_t used = 0;
-      v(n) = std::stod(item, &used);
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError(option, "'" + item + "' is not a number (in '" + text + "')");
-    }
-    ++n;
-  }
-  if (n != 3) throw CLI::ValidationError(option, "expects exactly 3 comma-separated numbers, got '" + text + "'");
-  return v;
-}
+using cli::parse_triple;
 
 struct Options {
   bool local = false, json = false;
