@@ -22,8 +22,8 @@ add_dependencies(contimo_ipopt_pool_tests contimo-ipopt-worker)
 contimo_target_options(contimo_ipopt_pool_tests)
 # Under ASan an injected SIGSEGV would be caught by ASan's handler and turned into exit status 1; the pool must
 # see the worker die by the signal, as it does in a plain build (handle_segv=0 is ignored without ASan).
-gtest_discover_tests(contimo_ipopt_pool_tests PROPERTIES LABELS "constrained" DISCOVERY_TIMEOUT 30
-                     ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
+gtest_discover_tests(contimo_ipopt_pool_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "constrained" ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
 
 if(CONTIMO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
