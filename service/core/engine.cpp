@@ -98,6 +98,12 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
       finish(request, route, received, reply);
       return;
     }
+    case contimo_msgs::OP_JOB_START:
+    case contimo_msgs::OP_JOB_RESULT:
+    case contimo_msgs::OP_JOB_CANCEL:
+      reply_now(request, route, received, wire::Code::invalid_request,
+                std::string(wire::to_string(request.op())) + ": this daemon does not serve jobs");
+      return;
     default:
       break;
   }
@@ -174,21 +180,35 @@ void Engine::solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply&
     reply.message("robot '" + r.robot() + "' missing in the worker");
     return;
   }
+  if (config_.test_solve_delay.count() > 0) std::this_thread::sleep_for(config_.test_solve_delay);
+  reply.model(static_cast<int32_t>(r.model()));
+  switch (r.op()) {
+    case contimo_msgs::OP_IK:
+    case contimo_msgs::OP_FK:
+      solve_kinematics(*model, r, reply);
+      return;
+    default:
+      reply.status(static_cast<int32_t>(wire::Code::invalid_request));
+      reply.message(std::string(wire::to_string(r.op())) + ": this daemon does not serve it");
+      return;
+  }
+}
+
+void Engine::solve_kinematics(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply) {
   const bool use_cache = r.warm_start() && r.seed().empty();
   const std::string key = use_cache || r.warm_start() ? WarmCache::key(r.client_id(), r.robot(), r.model()) : "";
   std::optional<WarmCache::Entry> cached;
   if (use_cache) cached = cache_.find(key);
-  if (config_.test_solve_delay.count() > 0) std::this_thread::sleep_for(config_.test_solve_delay);
   const auto t0 = Clock::now();
   Solution s;
   if (r.op() == contimo_msgs::OP_IK) {
     IkRequest q = wire::to_ik(r);
     if (cached) q.seed = cached->actuation;
-    s = model->ik(q);
+    s = model.ik(q);
   } else {
     FkRequest q = wire::to_fk(r);
     if (cached) q.seed = cached->pose;
-    s = model->fk(q);
+    s = model.fk(q);
   }
   reply.solve_time_us(us_between(t0, Clock::now()));
   if (cached) s.seed_source = SeedSource::client_cache;

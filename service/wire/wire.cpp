@@ -42,6 +42,8 @@ const char* to_string(Code c) {
     case Code::limit_violation: return "limit_violation";
     case Code::not_converged: return "not_converged";
     case Code::invalid_request: return "invalid_request";
+    case Code::nearest_feasible: return "nearest_feasible";
+    case Code::singular: return "singular";
     case Code::overloaded: return "overloaded";
     case Code::deadline_exceeded: return "deadline_exceeded";
     case Code::shutting_down: return "shutting_down";
@@ -63,13 +65,20 @@ const char* to_string(contimo_msgs::Operation op) {
     case contimo_msgs::OP_IK: return "ik";
     case contimo_msgs::OP_FK: return "fk";
     case contimo_msgs::OP_DESCRIBE: return "describe";
+    case contimo_msgs::OP_PLAN: return "plan";
+    case contimo_msgs::OP_JOB_START: return "job_start";
+    case contimo_msgs::OP_JOB_RESULT: return "job_result";
+    case contimo_msgs::OP_JOB_CANCEL: return "job_cancel";
+    case contimo_msgs::OP_JOB_FEEDBACK: return "job_feedback";
   }
   return "unknown";
 }
 
 std::optional<contimo_msgs::Operation> parse_operation(const std::string& name) {
-  for (auto op : {contimo_msgs::OP_PING, contimo_msgs::OP_IK, contimo_msgs::OP_FK, contimo_msgs::OP_DESCRIBE})
+  for (int i = 0; i < operation_count; ++i) {
+    const auto op = static_cast<contimo_msgs::Operation>(i);
     if (name == to_string(op)) return op;
+  }
   return std::nullopt;
 }
 
@@ -80,34 +89,65 @@ bool valid_client_id(const std::string& id) {
   return true;
 }
 
-std::optional<std::string> validate(const contimo_msgs::Request& r) {
-  if (r.client_id().empty()) return "client_id is empty";
-  if (r.client_id().size() > max_id_length)
-    return "client_id is longer than " + std::to_string(max_id_length) + " characters";
-  if (!valid_client_id(r.client_id())) return "client_id may hold only letters, digits, '.', '_' and '-'";
-  const auto op = static_cast<uint32_t>(r.op());
-  if (op > static_cast<uint32_t>(contimo_msgs::OP_DESCRIBE)) return "unknown operation " + std::to_string(op);
-  if (r.op() == contimo_msgs::OP_PING) return std::nullopt;
-  if (r.robot().size() > max_robot_name_length)
-    return "robot name is longer than " + std::to_string(max_robot_name_length) + " characters";
-  if (r.op() == contimo_msgs::OP_DESCRIBE) return std::nullopt;
-  const char* name = to_string(r.op());
-  if (r.robot().empty()) return std::string(name) + ": robot is empty";
-  if (r.model() == contimo_msgs::MODEL_KINETOSTATIC)
-    return std::string(name) + ": the kinetostatic model is not available yet; use constant_curvature";
-  if (r.model() != contimo_msgs::MODEL_CONSTANT_CURVATURE)
-    return std::string(name) + ": unknown model " + std::to_string(static_cast<uint32_t>(r.model()));
+namespace {
+
+std::optional<std::string> validate_vectors(const char* name, const contimo_msgs::Request& r) {
   if (r.input().size() != vector_length)
     return std::string(name) + ": input has " + std::to_string(r.input().size()) + " values, expected 3";
   if (!r.seed().empty() && r.seed().size() != vector_length)
     return std::string(name) + ": seed has " + std::to_string(r.seed().size()) + " values, expected 0 or 3";
   if (!all_finite(r.input())) return std::string(name) + ": input has a NaN or infinite component";
   if (!all_finite(r.seed())) return std::string(name) + ": seed has a NaN or infinite component";
-  if (r.op() == contimo_msgs::OP_IK && r.input_kind() != 0)
-    return "ik: input_kind must be 0 (the target pose)";
+  if (r.op() == contimo_msgs::OP_IK && r.input_kind() != 0) return "ik: input_kind must be 0 (the target pose)";
   if (r.op() == contimo_msgs::OP_FK && r.input_kind() != 0 && r.input_kind() != 1)
     return "fk: input_kind " + std::to_string(r.input_kind()) + " is neither 0 (actuation) nor 1 (curvature)";
   return std::nullopt;
+}
+
+std::optional<std::string> validate_model(const char* name, const contimo_msgs::Request& r) {
+  if (r.model() == contimo_msgs::MODEL_KINETOSTATIC)
+    return std::string(name) + ": the kinetostatic model is not available yet; use constant_curvature";
+  if (r.model() != contimo_msgs::MODEL_CONSTANT_CURVATURE)
+    return std::string(name) + ": unknown model " + std::to_string(static_cast<uint32_t>(r.model()));
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> validate(const contimo_msgs::Request& r) {
+  if (r.client_id().empty()) return "client_id is empty";
+  if (r.client_id().size() > max_id_length)
+    return "client_id is longer than " + std::to_string(max_id_length) + " characters";
+  if (!valid_client_id(r.client_id())) return "client_id may hold only letters, digits, '.', '_' and '-'";
+  const auto op = static_cast<uint32_t>(r.op());
+  if (op >= static_cast<uint32_t>(contimo_msgs::OP_JOB_FEEDBACK)) return "unknown operation " + std::to_string(op);
+  if (r.op() == contimo_msgs::OP_PING) return std::nullopt;
+  if (r.robot().size() > max_robot_name_length)
+    return "robot name is longer than " + std::to_string(max_robot_name_length) + " characters";
+  if (r.op() == contimo_msgs::OP_DESCRIBE) return std::nullopt;
+  const char* name = to_string(r.op());
+  if (r.op() == contimo_msgs::OP_JOB_RESULT || r.op() == contimo_msgs::OP_JOB_CANCEL) {
+    if (r.job_id() == 0) return std::string(name) + ": job_id is 0 (use the id the job_start reply gave)";
+    return std::nullopt;
+  }
+  if (r.robot().empty()) return std::string(name) + ": robot is empty";
+  if (auto m = validate_model(name, r)) return m;
+  switch (r.op()) {
+    case contimo_msgs::OP_IK:
+    case contimo_msgs::OP_FK:
+      return validate_vectors(name, r);
+    case contimo_msgs::OP_PLAN:
+      if (r.motion_spec().empty()) return "plan: motion_spec is empty (a JSON motion spec, see the README)";
+      if (r.motion_spec().size() > max_motion_spec_length)
+        return "plan: motion_spec is " + std::to_string(r.motion_spec().size()) + " bytes, more than " +
+               std::to_string(max_motion_spec_length);
+      return std::nullopt;
+    case contimo_msgs::OP_JOB_START:
+      if (r.job().empty()) return "job_start: the job goal is missing";
+      return std::nullopt;
+    default:
+      return std::nullopt;
+  }
 }
 
 IkRequest to_ik(const contimo_msgs::Request& r) {
@@ -173,7 +213,7 @@ void fill_reply(const Solution& s, contimo_msgs::Reply& out) {
 Solution to_solution(const contimo_msgs::Reply& r) {
   Solution s;
   const int32_t st = r.status();
-  s.status = st >= 0 && st <= 4 ? static_cast<Status>(st) : Status::invalid_request;
+  s.status = st >= 0 && st <= 6 ? static_cast<Status>(st) : Status::invalid_request;
   s.message = r.message();
   s.robot = r.robot_type() == 1 ? RobotType::planar : RobotType::cdr;
   s.pose = get(r.pose());

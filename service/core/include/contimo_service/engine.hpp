@@ -79,7 +79,10 @@ class Engine {
   };
 
   void worker_loop(std::size_t index);
+  //! Dispatches a queued request to its operation (worker thread).
   void solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply);
+  //! ik/fk with the constant-curvature model and the client's warm start.
+  void solve_kinematics(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
   void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
                  wire::Code code, std::string message);
   void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,

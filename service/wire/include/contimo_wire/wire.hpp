@@ -11,13 +11,15 @@
 
 namespace contimo::wire {
 
-//! Every status a reply (or a client call) can have. 0..4 mirror contimo::Status; 100+ are the service's.
+//! Every status a reply (or a client call) can have. 0..6 mirror contimo::Status; 100+ are the service's.
 enum class Code : int32_t {
   ok = 0,
   unreachable = 1,
   limit_violation = 2,
   not_converged = 3,
   invalid_request = 4,
+  nearest_feasible = 5,
+  singular = 6,
   overloaded = 100,
   deadline_exceeded = 101,
   shutting_down = 102,
@@ -30,26 +32,29 @@ const char* to_string(Code c);
 inline Code to_code(Status s) { return static_cast<Code>(static_cast<int32_t>(s)); }
 //! Every code, for reports.
 inline constexpr Code all_codes[] = {Code::ok, Code::unreachable, Code::limit_violation, Code::not_converged,
-                                     Code::invalid_request, Code::overloaded, Code::deadline_exceeded,
-                                     Code::shutting_down, Code::internal, Code::timeout};
-inline constexpr int code_count = 10;
+                                     Code::invalid_request, Code::nearest_feasible, Code::singular,
+                                     Code::overloaded, Code::deadline_exceeded, Code::shutting_down,
+                                     Code::internal, Code::timeout};
+inline constexpr int code_count = 12;
 //! Dense index 0..code_count-1 of a code (for counters); code_count-1 for unknown numbers too (never happens).
 int code_index(int32_t code);
 
 const char* to_string(contimo_msgs::Operation op);
-//! "ping", "ik", "fk", "describe" -> operation; nullopt otherwise.
+//! "ping", "ik", "fk", "describe", "plan", "job_start", ... -> operation; nullopt otherwise.
 std::optional<contimo_msgs::Operation> parse_operation(const std::string& name);
-inline constexpr int operation_count = 4;
+inline constexpr int operation_count = 9;  //!< OP_PING .. OP_JOB_FEEDBACK
 
 //! Limits checked before any solve.
 inline constexpr std::size_t max_id_length = 128;
 inline constexpr std::size_t max_robot_name_length = 128;
 inline constexpr std::size_t vector_length = 3;
+inline constexpr std::size_t max_motion_spec_length = 64 * 1024;  //!< plan: motion spec JSON [bytes]
 
 //! A client id usable in a reply topic name: 1..max_id_length characters of [A-Za-z0-9._-].
 bool valid_client_id(const std::string& id);
 
-//! Checks the fields every operation shares (ids, operation, model, robot name length, sizes, NaN).
+//! Checks the fields of a request for its operation (ids, operation, model, robot name length, sizes, NaN,
+//! the sections it needs).
 //! Returns the reason when the request is invalid. Does not look up the robot.
 std::optional<std::string> validate(const contimo_msgs::Request& r);
 
