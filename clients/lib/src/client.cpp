@@ -97,7 +97,8 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
   fdds::DataReader* status_reader = nullptr;
   std::mutex status_mutex;
 
-  std::mutex mutex;  // pending, next_id, the write itself (so a reply never precedes its entry)
+  std::mutex mutex;  // pending, next_id, the write itself (so a reply never precedes its entry), feedback
+  std::function<void(const contimo_msgs::Reply&)> feedback;  // job progress (called under `mutex`)
   std::map<uint64_t, Pending> pending;
   uint64_t next_id = 0;
   Counters counters;
@@ -196,6 +197,10 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
         ++counters.misrouted;
         continue;
       }
+      if (reply.op() == contimo_msgs::OP_JOB_FEEDBACK) {
+        if (feedback) feedback(reply);
+        continue;
+      }
       auto it = pending.find(reply.request_id());
       if (it == pending.end()) {
         if (!(reply.request_id() & probe_bit)) ++counters.late;  // a retried handshake's answer is not late
@@ -215,6 +220,9 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
         res.solve_time_us = reply.solve_time_us();
       }
       res.description = std::move(reply.description());
+      if (!reply.kinetostatic().empty() || !reply.constrained().empty() || !reply.plan().empty() ||
+          !reply.job().empty())
+        res.reply = std::make_shared<const contimo_msgs::Reply>(std::move(reply));
       if (!it->second.probe) ++counters.replies;
       it->second.promise.set_value(std::move(res));
       pending.erase(it);
@@ -385,6 +393,11 @@ const std::string& Client::client_id() const { return impl_->options.client_id; 
 Counters Client::counters() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->counters;
+}
+
+void Client::on_feedback(std::function<void(const contimo_msgs::Reply&)> handler) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->feedback = std::move(handler);
 }
 
 RobotDescription description_of(const Result& r) {

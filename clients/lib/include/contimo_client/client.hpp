@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -42,6 +43,9 @@ struct Result {
   std::string description;     //!< describe: describe_json text (or a JSON array of robot names)
   double round_trip_us = 0.0;  //!< measured here, send to reply
   uint64_t request_id = 0;
+  //! The whole reply when it carries a feature section (kinetostatic, constrained, plan, job); else null.
+  //! Decode it with the contimo_wire helpers of that feature.
+  std::shared_ptr<const contimo_msgs::Reply> reply;
   bool ok() const { return code == Code::ok; }
 };
 
@@ -78,6 +82,11 @@ class Client {
   Result fk(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
   Result ping(const CallOptions& o = {});
   Result describe(const std::string& robot, const CallOptions& o = {});
+
+  //! Called (on the DDS reader thread, keep it short) for every job feedback reply (op OP_JOB_FEEDBACK) of
+  //! this client; replaces the previous handler; an empty function removes it. The handler must not call
+  //! this Client (it runs under the client's lock).
+  void on_feedback(std::function<void(const contimo_msgs::Reply&)> handler);
 
   //! The latest status sample of every daemon instance seen within `timeout` (waits for the first one).
   std::vector<contimo_msgs::ServiceStatus> status(Millis timeout);
