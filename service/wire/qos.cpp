@@ -16,8 +16,10 @@ void request_reply(Qos& q) {
   q.resource_limits().max_instances = 1;
   q.resource_limits().max_samples_per_instance = depth;
   q.resource_limits().allocated_samples = 64;
-  // Strings make the types unbounded: let the payload pool grow instead of preallocating the maximum.
-  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  // Payloads sized to each sample, reused: a reply's bound (fastddsgen counts 100 elements per unbounded
+  // sequence: ~29 KB for a Reply with a plan section) would otherwise be preallocated for every history slot
+  // of every client's writer, while an ik reply is under 1 KB.
+  q.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   q.data_sharing().off();
 }
 
