@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_subdirectory(support)
 add_subdirectory(solver)
 if(CONTIMO_BUILD_BENCHMARKS)
   add_subdirectory(bench)

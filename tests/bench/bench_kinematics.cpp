@@ -3,26 +3,15 @@
 // after the run, warm-vs-cold ratios measured in the same run are printed.
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <map>
-#include <new>
 #include <vector>
 
+#include "contimo_test/allocations.hpp"
+#include "contimo_test/bench_main.hpp"
 #include "contimo/robot_model.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -69,14 +58,14 @@ const Case& cases(const RobotModel& m) {
 
 void report_allocations(benchmark::State& state, long before) {
   state.counters["allocs_per_solve"] =
-      benchmark::Counter(static_cast<double>(g_allocations.load() - before) / static_cast<double>(state.iterations()));
+      benchmark::Counter(static_cast<double>(test::allocation_count() - before) / static_cast<double>(state.iterations()));
 }
 
 void BM_Ik(benchmark::State& state, const char* name, bool warm) {
   const RobotModel& m = robot(name);
   const Case& c = cases(m);
   std::size_t i = 0;
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (auto _ : state) {
     // Warm: the seed is the previous target's answer, as a controller streaming along a path would give.
     const std::size_t prev = (i + c.pose.size() - 1) % c.pose.size();
@@ -91,7 +80,7 @@ void BM_Fk(benchmark::State& state, const char* name, bool warm) {
   const RobotModel& m = robot(name);
   const Case& c = cases(m);
   std::size_t i = 0;
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (auto _ : state) {
     const std::size_t prev = (i + c.pose.size() - 1) % c.pose.size();
     Solution s = m.fk(FkRequest{c.actuation[i], FkInput::actuation, warm ? std::optional<Vec3>(c.pose[prev]) : std::nullopt});
@@ -110,38 +99,10 @@ BENCHMARK_CAPTURE(BM_Ik, planar/warm, "planar", true);
 BENCHMARK_CAPTURE(BM_Fk, planar/cold, "planar", false);
 BENCHMARK_CAPTURE(BM_Fk, planar/warm, "planar", true);
 
-//! Console output plus, at the end, warm/cold time ratios of benchmarks measured in this run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    std::cout << "\nwarm / cold (same run):\n";
-    for (const auto& kv : times_) {
-      const std::string& name = kv.first;
-      const auto pos = name.rfind("/warm");
-      if (pos == std::string::npos) continue;
-      const auto cold = times_.find(name.substr(0, pos) + "/cold");
-      if (cold != times_.end())
-        std::cout << "  " << name.substr(0, pos) << ": " << kv.second / cold->second << "\n";
-    }
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  contimo::test::WarmColdReporter reporter;
+  return contimo::test::run_benchmarks(argc, argv, reporter);
 }

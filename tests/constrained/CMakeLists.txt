@@ -28,7 +28,7 @@ gtest_discover_tests(contimo_ipopt_pool_tests DISCOVERY_TIMEOUT 30
 if(CONTIMO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(contimo_constrained_bench bench_constrained.cpp)
-  target_link_libraries(contimo_constrained_bench PRIVATE contimo_constrained_internal contimo::ipopt_pool benchmark::benchmark)
+  target_link_libraries(contimo_constrained_bench PRIVATE contimo_constrained_internal contimo::ipopt_pool contimo_bench_main)
   target_compile_definitions(contimo_constrained_bench PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
   contimo_target_options(contimo_constrained_bench)
   add_test(NAME constrained.bench_smoke COMMAND contimo_constrained_bench --benchmark_min_time=0.01

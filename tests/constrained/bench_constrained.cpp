@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "contimo_test/bench_main.hpp"
 #include "contimo/constrained_ik.hpp"
 #include "contimo/robot_description.hpp"
 #include "contimo/workspace.hpp"
@@ -162,16 +163,8 @@ BENCHMARK(BM_PoolThroughput)->Arg(1)->Arg(2)->Threads(4)->UseRealTime()->Unit(be
 BENCHMARK(BM_CdrWorkspace)->Args({5, 1})->Args({5, 0})->Iterations(1)->Unit(benchmark::kSecond);
 
 //! Console output plus, at the end, ratios of benchmarks measured in this run.
-class RatioReporter : public benchmark::ConsoleReporter {
+class RatioReporter : public contimo::test::RecordingReporter {
  public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration) continue;
-      times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-      for (const auto& c : r.counters) counters_[r.benchmark_name() + ":" + c.first] = c.second.value;
-    }
-  }
   void Finalize() override {
     ConsoleReporter::Finalize();
     const double base = counters_["BM_BaselineTinyNlp:p50_ms"];
@@ -188,18 +181,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
     if (one > 0 && two > 0)
       std::cout << "pool throughput: 1 worker " << one << "/s, 2 workers " << two << "/s, ratio " << two / one << "\n";
   }
-
- private:
-  std::map<std::string, double> times_, counters_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  return contimo::test::run_benchmarks(argc, argv, reporter);
 }

@@ -3,26 +3,15 @@
 // Targets rotate through seed 000's 100 evaluation targets. After the run, warm/cold ratios of this run are printed.
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <map>
-#include <new>
 #include <vector>
 
+#include "contimo_test/allocations.hpp"
+#include "contimo_test/bench_main.hpp"
 #include "contimo/kinetostatic.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -65,7 +54,7 @@ const Case& cases() {
 
 void report(benchmark::State& state, long allocations_before, long iterations) {
   const double n = static_cast<double>(state.iterations());
-  state.counters["allocs_per_solve"] = benchmark::Counter(static_cast<double>(g_allocations.load() - allocations_before) / n);
+  state.counters["allocs_per_solve"] = benchmark::Counter(static_cast<double>(test::allocation_count() - allocations_before) / n);
   state.counters["lm_iterations"] = benchmark::Counter(static_cast<double>(iterations) / n);
 }
 
@@ -73,7 +62,7 @@ void BM_KinIk(benchmark::State& state, bool warm) {
   const Case& c = cases();
   std::size_t i = 0;
   long its = 0;
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (auto _ : state) {
     const std::size_t prev = (i + c.pose.size() - 1) % c.pose.size();
     KinetostaticIkRequest r;
@@ -92,7 +81,7 @@ void BM_KinFk(benchmark::State& state, bool warm) {
   const Case& c = cases();
   std::size_t i = 0;
   long its = 0;
-  const long before = g_allocations.load();
+  const long before = test::allocation_count();
   for (auto _ : state) {
     const std::size_t prev = (i + c.pose.size() - 1) % c.pose.size();
     KinetostaticFkRequest r;
@@ -112,38 +101,10 @@ BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/warm, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/warm, true)->Unit(benchmark::kMicrosecond);
 
-//! Console output plus, at the end, warm/cold time ratios of benchmarks measured in this run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs)
-      if (r.run_type == Run::RT_Iteration) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    std::cout << "\nwarm / cold (same run):\n";
-    for (const auto& kv : times_) {
-      const std::string& name = kv.first;
-      const auto pos = name.rfind("/warm");
-      if (pos == std::string::npos) continue;
-      const auto cold = times_.find(name.substr(0, pos) + "/cold");
-      if (cold != times_.end())
-        std::cout << "  " << name.substr(0, pos) << ": " << kv.second / cold->second << "\n";
-    }
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  contimo::test::WarmColdReporter reporter;
+  return contimo::test::run_benchmarks(argc, argv, reporter);
 }

@@ -9,12 +9,11 @@ target_compile_definitions(contimo_solver_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR
 contimo_target_options(contimo_solver_tests)
 gtest_discover_tests(contimo_solver_tests PROPERTIES LABELS "solver" DISCOVERY_TIMEOUT 30)
 
-# Zero allocations per solve: its own binary, because it replaces the global operator new.
+# Zero allocations per solve: its own binary, because the counter replaces the global operator new.
 add_executable(contimo_allocation_tests test_allocations.cpp)
-target_link_libraries(contimo_allocation_tests PRIVATE contimo_solver GTest::gtest_main)
+target_link_libraries(contimo_allocation_tests PRIVATE contimo_solver contimo_test_allocations GTest::gtest_main)
 target_compile_definitions(contimo_allocation_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_allocation_tests)
-target_compile_options(contimo_allocation_tests PRIVATE -Wno-mismatched-new-delete)
 gtest_discover_tests(contimo_allocation_tests PROPERTIES LABELS "solver" DISCOVERY_TIMEOUT 30)
 
 # The command-line tool, run as a user would.

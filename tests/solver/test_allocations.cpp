@@ -1,23 +1,8 @@
 // A solve must not touch the heap (fixed-size Eigen only): counted with a replaced global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "contimo/robot_model.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "contimo_test/allocations.hpp"
 
 namespace contimo {
 namespace {
@@ -26,12 +11,7 @@ std::unique_ptr<RobotModel> load(const char* name) {
   return make_model(load_robot_file(std::string(CONTIMO_SOURCE_ROBOT_DIR) + "/" + name + ".json"));
 }
 
-template <class F>
-long allocations_of(F&& f) {
-  const long before = g_allocations.load();
-  f();
-  return g_allocations.load() - before;
-}
+using test::allocations_of;
 
 TEST(Allocations, SuccessfulSolvesAllocateNothing) {
   const auto cdr = load("cdr"), planar = load("planar");

@@ -7,7 +7,7 @@ gtest_discover_tests(contimo_trajectory_tests PROPERTIES LABELS "trajectory" DIS
 if(CONTIMO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(contimo_trajectory_bench bench_trajectory.cpp)
-  target_link_libraries(contimo_trajectory_bench PRIVATE contimo::trajectory benchmark::benchmark)
+  target_link_libraries(contimo_trajectory_bench PRIVATE contimo::trajectory contimo_bench_main)
   target_compile_definitions(contimo_trajectory_bench PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
   contimo_target_options(contimo_trajectory_bench)
   add_test(NAME bench.trajectory_smoke COMMAND contimo_trajectory_bench --benchmark_min_time=0.01)

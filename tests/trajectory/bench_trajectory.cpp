@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "contimo_test/bench_main.hpp"
 #include "contimo/trajectory.hpp"
 
 namespace {
@@ -96,10 +97,6 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  return contimo::test::run_benchmarks(argc, argv, reporter);
 }
