@@ -37,27 +37,27 @@ void status(Qos& q) {
 
 //! A sample sent before the other side matched this writer is repaired on the next heartbeat: 100 ms, not
 //! Fast DDS's 3 s, so a first request or reply caught in discovery is late by at most that much.
-void fast_heartbeat(DataWriterQos& q) {
+static void fast_heartbeat(DataWriterQos& q) {
   q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000u);
 }
 
-DataWriterQos request_writer_qos() {
+//! The request/reply writer every side starts from.
+static DataWriterQos request_reply_writer() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   request_reply(q);
   fast_heartbeat(q);
   q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
   return q;
 }
+
+DataWriterQos request_writer_qos() { return request_reply_writer(); }
 DataReaderQos request_reader_qos() {
   DataReaderQos q = DATAREADER_QOS_DEFAULT;
   request_reply(q);
   return q;
 }
 DataWriterQos reply_writer_qos() {
-  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
-  request_reply(q);
-  fast_heartbeat(q);
-  q.publish_mode().kind = SYNCHRONOUS_PUBLISH_MODE;
+  DataWriterQos q = request_reply_writer();
   // One writer per client: start small, and keep at most 512 replies (acknowledged ones stay in a KEEP_LAST
   // history until pushed out, so the depth is what a client's writer holds in steady state).
   q.resource_limits().allocated_samples = 8;
@@ -69,11 +69,7 @@ DataWriterQos reply_writer_qos() {
   q.writer_resource_limits().reader_filters_allocation = eprosima::fastrtps::ResourceLimitedContainerConfig(0, 0, 0);
   return q;
 }
-DataReaderQos reply_reader_qos() {
-  DataReaderQos q = DATAREADER_QOS_DEFAULT;
-  request_reply(q);
-  return q;
-}
+DataReaderQos reply_reader_qos() { return request_reader_qos(); }
 DataWriterQos status_writer_qos() {
   DataWriterQos q = DATAWRITER_QOS_DEFAULT;
   status(q);
