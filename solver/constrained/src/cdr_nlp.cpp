@@ -6,7 +6,7 @@ namespace {
 
 using Eigen::VectorXd;
 
-class CdrProblem final : public NlpProblem {
+class CdrProblem final : public JointlyEvaluatedProblem {
  public:
   CdrProblem(const CdrParams& p, const ConstrainedIkRequest& r, VectorXd start)
       : p_(p), chains_(cdr::chains(p)), target_(r.target), seed_(r.seed.value_or(start.segment<3>(3))),
@@ -67,16 +67,6 @@ class CdrProblem final : public NlpProblem {
     return gr;
   }
 
-  VectorXd g(const VectorXd& x) const override {
-    VectorXd out(m());
-    eval(x, &out, nullptr);
-    return out;
-  }
-  Eigen::MatrixXd jac(const VectorXd& x) const override {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m(), 12);
-    eval(x, nullptr, &J);
-    return J;
-  }
   const std::vector<std::pair<int, int>>& structure() const override { return structure_; }
 
   std::string variable_name(int j) const override {
@@ -94,7 +84,7 @@ class CdrProblem final : public NlpProblem {
   static constexpr int kPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
   int sing_row() const { return interference_ ? 15 : 12; }
 
-  void eval(const VectorXd& x, VectorXd* g, Eigen::MatrixXd* J) const {
+  void eval(const VectorXd& x, VectorXd* g, Eigen::MatrixXd* J) const override {
     const Vec3 P = x.head<3>();
     std::array<cdr::TubeAxis, 3> axes;
     for (int i = 0; i < 3; ++i) {

@@ -27,4 +27,24 @@ class NlpProblem {
   virtual std::string constraint_name(int i) const = 0;
 };
 
+//! A problem whose constraints and their Jacobian come from one evaluation (they share the chain
+//! kinematics): the formulation writes eval(), g() and jac() are its two halves.
+class JointlyEvaluatedProblem : public NlpProblem {
+ public:
+  Eigen::VectorXd g(const Eigen::VectorXd& x) const final {
+    Eigen::VectorXd out(m());
+    eval(x, &out, nullptr);
+    return out;
+  }
+  Eigen::MatrixXd jac(const Eigen::VectorXd& x) const final {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m(), n());
+    eval(x, nullptr, &J);
+    return J;
+  }
+
+ protected:
+  //! Fills the constraint values and/or the dense Jacobian (either may be null; J starts at zero).
+  virtual void eval(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* J) const = 0;
+};
+
 }  // namespace contimo::constrained

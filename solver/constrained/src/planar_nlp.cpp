@@ -30,7 +30,7 @@ double signed_angle(const Vec2& a, const Vec2& b) {
   return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
 }
 
-class PlanarProblem final : public NlpProblem {
+class PlanarProblem final : public JointlyEvaluatedProblem {
  public:
   PlanarProblem(const PlanarModel& model, const ConstrainedIkRequest& r, VectorXd start)
       : model_(model), p_(model.description().planar()), target_(r.target),
@@ -79,16 +79,6 @@ class PlanarProblem final : public NlpProblem {
     gr << k * e.x(), k * e.y(), k * rp * e.z(), k * seed_weight_ * (x.tail<3>() - seed_);
     return gr;
   }
-  VectorXd g(const VectorXd& x) const override {
-    VectorXd out(m());
-    eval(x, &out, nullptr);
-    return out;
-  }
-  Eigen::MatrixXd jac(const VectorXd& x) const override {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m(), 6);
-    eval(x, nullptr, &J);
-    return J;
-  }
   const std::vector<std::pair<int, int>>& structure() const override { return structure_; }
 
   std::string variable_name(int j) const override {
@@ -106,7 +96,7 @@ class PlanarProblem final : public NlpProblem {
     return Vec3(x(0) - target_.x(), x(1) - target_.y(), p_.platform_radius * (x(2) - target_.z()));
   }
 
-  void eval(const VectorXd& x, VectorXd* g, Eigen::MatrixXd* J) const {
+  void eval(const VectorXd& x, VectorXd* g, Eigen::MatrixXd* J) const override {
     const Vec3 pose = x.head<3>();
     const double l = p_.link_length, lc = p_.segment_length, le = p_.tip_extension;
     for (int i = 0; i < 3; ++i) {
