@@ -89,6 +89,28 @@ int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const V
   return 2;
 }
 
+// The grid of a request: cells centred on multiples of the resolution over the robot's bounding box, so grids
+// of different extents agree cell by cell.
+void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, std::array<int, 3>& cells) {
+  const double res = req.resolution;
+  Vec3 lo, hi;
+  const bool cdr = model.type() == RobotType::cdr;
+  if (cdr) cdr_box(model.description().cdr(), lo, hi);
+  else planar_box(model.description().planar(), req.phi, lo, hi);
+  std::array<int, 3> first{}, last{};
+  for (int k = 0; k < (cdr ? 3 : 2); ++k) {
+    first[static_cast<std::size_t>(k)] = static_cast<int>(std::floor(lo(k) / res));
+    last[static_cast<std::size_t>(k)] = static_cast<int>(std::ceil(hi(k) / res));
+  }
+  for (int k = 0; k < 3; ++k)
+    cells[static_cast<std::size_t>(k)] = last[static_cast<std::size_t>(k)] - first[static_cast<std::size_t>(k)] + 1;
+  origin = res * Vec3(first[0], first[1], first[2]);
+  if (!cdr) {
+    cells[2] = 1;
+    origin.z() = req.phi;
+  }
+}
+
 }  // namespace
 
 const char* to_string(WorkspaceOutcome o) {
@@ -106,6 +128,16 @@ bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool i
   return cdr_cell(*m, cdr::chains(m->description().cdr()), position, interference) == 1;
 }
 
+std::uint64_t workspace_cells(const RobotModel& model, const WorkspaceRequest& request) {
+  if (!(request.resolution >= 1e-4 && request.resolution <= 0.1) || !std::isfinite(request.phi)) return 0;
+  Vec3 origin;
+  std::array<int, 3> cells{};
+  grid(model, request, origin, cells);
+  std::uint64_t n = 1;
+  for (int c : cells) n *= static_cast<std::uint64_t>(std::max(c, 0));
+  return n;
+}
+
 WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceRequest& req, const std::atomic<bool>* cancel,
                                   const WorkspaceProgressFn& progress) {
   const auto t0 = Clock::now();
@@ -119,22 +151,8 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
     return out;
   }
   const double res = req.resolution;
-  Vec3 lo, hi;
   const bool cdr = model.type() == RobotType::cdr;
-  if (cdr) cdr_box(model.description().cdr(), lo, hi);
-  else planar_box(model.description().planar(), req.phi, lo, hi);
-  // Cells are centred on multiples of the resolution, so grids of different extents agree cell by cell.
-  std::array<int, 3> first{}, last{};
-  for (int k = 0; k < (cdr ? 3 : 2); ++k) {
-    first[static_cast<std::size_t>(k)] = static_cast<int>(std::floor(lo(k) / res));
-    last[static_cast<std::size_t>(k)] = static_cast<int>(std::ceil(hi(k) / res));
-  }
-  for (int k = 0; k < 3; ++k) out.cells[static_cast<std::size_t>(k)] = last[static_cast<std::size_t>(k)] - first[static_cast<std::size_t>(k)] + 1;
-  out.origin = res * Vec3(first[0], first[1], first[2]);
-  if (!cdr) {
-    out.cells[2] = 1;
-    out.origin.z() = req.phi;
-  }
+  grid(model, req, out.origin, out.cells);
   const std::size_t nx = static_cast<std::size_t>(out.cells[0]);
   const std::size_t rows = static_cast<std::size_t>(out.cells[1]) * static_cast<std::size_t>(out.cells[2]);
   out.inside.assign(nx * rows, 0);

@@ -60,6 +60,10 @@ struct WorkspaceResult {
 WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceRequest& request,
                                   const std::atomic<bool>* cancel = nullptr, const WorkspaceProgressFn& progress = {});
 
+//! The number of grid cells a request samples (memory ~1 byte each, time ~linear in it), without sampling;
+//! 0 when the resolution is outside [1e-4, 0.1] m or phi is not finite. For admission limits (the daemon's jobs).
+std::uint64_t workspace_cells(const RobotModel& model, const WorkspaceRequest& request);
+
 //! Whether a CDR platform position is in the workspace (limits and, if asked, interference).
 bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool interference);
 
