@@ -1,15 +1,23 @@
 # contimo_wire: the one seam between IDL and solver types (daemon and clients).
-add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp)
+# The constrained-IK and job sections need the feature's plain types (contimo::workspace links no Ipopt).
+if(NOT TARGET contimo_workspace)
+  message(FATAL_ERROR "the service needs solver/constrained (do not list 'constrained' in CONTIMO_SKIP_FEATURES)")
+endif()
+add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
-target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver fastrtps)
+target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace fastrtps)
 target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
 contimo_target_options(contimo_wire)
 
 # contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
-add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp)
+# Constrained IK goes to the Ipopt pool's worker processes (engine_constrained.cpp); jobs run workspace analysis
+# (jobs.cpp). Neither links Ipopt: the daemon cannot run it in-process.
+add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp
+                                        core/engine_constrained.cpp core/jobs.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-target_link_libraries(contimo_service_core PUBLIC contimo::wire PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace
+                                           PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_service_core)
 
 # contimod: the daemon.

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contimo_idl/type_objects.hpp"
+#include "contimo_wire/constrained_wire.hpp"
 
 namespace contimo::service {
 namespace {
@@ -34,6 +35,13 @@ Engine::Engine(EngineConfig config, ReplySink& sink)
     descriptions_.emplace_back(n, describe_json(shared_.find(n)->description(), -1));
   }
   robot_list_json_ = names.dump();
+  make_constrained_lane(dir);  // engine_constrained.cpp
+  jobs_ = std::make_unique<JobManager>(
+      config_.jobs, shared_,
+      [this](const contimo_msgs::Request& q, const Route& rt, Clock::time_point t, contimo_msgs::Reply& r) {
+        finish(q, rt, t, r);
+      },
+      [this](const Route& rt, contimo_msgs::Reply& r) { sink_.send(rt, r); });
 }
 
 Engine::~Engine() { stop(); }
@@ -42,6 +50,7 @@ void Engine::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!workers_.empty() || quit_) return;
   for (std::size_t i = 0; i < worker_count_; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
+  start_constrained_lane();
 }
 
 std::size_t Engine::queue_depth() const {
@@ -101,8 +110,7 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
     case contimo_msgs::OP_JOB_START:
     case contimo_msgs::OP_JOB_RESULT:
     case contimo_msgs::OP_JOB_CANCEL:
-      reply_now(request, route, received, wire::Code::invalid_request,
-                std::string(wire::to_string(request.op())) + ": this daemon does not serve jobs");
+      jobs_->submit(request, route, received);  // jobs.cpp: replies at once, the job runs on its own thread
       return;
     default:
       break;
@@ -120,6 +128,10 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
                     : std::chrono::duration_cast<std::chrono::microseconds>(
                           std::chrono::nanoseconds(std::min<uint64_t>(request.deadline_ns(), uint64_t{1} << 62)));
   budget = std::min(budget, config_.max_deadline);
+  if (wire::wants_constrained(request)) {
+    submit_constrained(std::move(request), route, received, received + budget);  // engine_constrained.cpp
+    return;
+  }
   {
     std::unique_lock<std::mutex> lock(mutex_);
     if (queue_.size() < config_.queue_capacity && !quit_) {
@@ -236,6 +248,8 @@ void Engine::stop() {
   }
   for (Job& job : rest)
     reply_now(job.request, job.route, job.received, wire::Code::shutting_down, "the service is shutting down");
+  stop_constrained_lane();
+  jobs_->stop();  // running jobs are cancelled and send their final feedback
 }
 
 }  // namespace contimo::service

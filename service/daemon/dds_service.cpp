@@ -165,6 +165,10 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     st.in_flight(engine->in_flight());
     st.received(engine->metrics().received_count());
     st.shutting_down(engine->stopping());
+    st.ipopt_workers(engine->ipopt_workers());
+    st.ipopt_restarts(engine->ipopt_restarts());
+    st.jobs_running(engine->jobs_running());
+    st.jobs_kept(engine->jobs_kept());
     for (int op = 0; op < wire::operation_count; ++op) {
       const auto o = static_cast<contimo_msgs::Operation>(op);
       for (int c = 0; c < wire::code_count; ++c) {
@@ -200,9 +204,11 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     for (const auto& l : st.latency())
       lat += fmt::format(" {}_p50={:.0f}us {}_p99={:.0f}us", l.op(), l.p50_us(), l.op(), l.p99_us());
     spdlog::info("stats: received={} replied={} service_errors={} queue={}/{} in_flight={} warm_cache={} "
-                 "clients={} unroutable={} refused_clients={}{}",
+                 "clients={} unroutable={} refused_clients={} ipopt_workers={} ipopt_restarts={} jobs_running={} "
+                 "jobs_kept={}{}",
                  st.received(), replies, errors, st.queue_depth(), st.queue_capacity(), st.in_flight(),
-                 engine->warm_cache().size(), router->clients(), unroutable.load(), router->refused(), lat);
+                 engine->warm_cache().size(), router->clients(), unroutable.load(), router->refused(),
+                 st.ipopt_workers(), st.ipopt_restarts(), st.jobs_running(), st.jobs_kept(), lat);
   }
 
   void status_loop() {
@@ -212,7 +218,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
       lock.unlock();
       contimo_msgs::ServiceStatus st = snapshot();
       if (!status_writer->write(&st)) spdlog::error("cannot publish the status sample");
-      engine->warm_cache().expire();
+      engine->expire_caches();  // warm starts and job results
       if (config.stats_log_period.count() > 0 && Clock::now() >= next_log) {
         log_stats(st);
         next_log += config.stats_log_period;

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   app.set_config("--config", "", "Configuration file (TOML or INI; keys are the long option names)");
   contimo::service::DaemonConfig c;
   std::string log_level = "info", log_format = "text";
-  double deadline_ms = 1000, idle_s = 300, test_delay_us = 0;
+  double deadline_ms = 1000, idle_s = 300, test_delay_us = 0, job_ttl_s = 600;
   int stats_s = 10;
   app.add_option("--domain", c.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   app.add_option("--profile", c.profile,
@@ -52,6 +52,27 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
   app.add_option("--log-format", log_format, "text or json")->capture_default_str()
       ->check(CLI::IsMember({"text", "json"}));
+  app.add_option("--ipopt-workers", c.engine.ipopt_workers,
+                 "Constrained-IK worker processes (Ipopt, one solve each at a time; 0: constrained IK refused)")
+      ->capture_default_str()->check(CLI::Range(0, 64));
+  app.add_option("--ipopt-worker", c.engine.ipopt_worker_path,
+                 "The contimo-ipopt-worker executable (default: $CONTIMO_IPOPT_WORKER, else beside contimod)");
+  app.add_option("--constrained-queue", c.engine.constrained_queue_capacity,
+                 "Constrained requests waiting for a worker; beyond it: overloaded")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  app.add_option("--max-jobs", c.engine.jobs.max_running, "Workspace jobs running at once; more: overloaded")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--job-threads", c.engine.jobs.threads, "Grid threads per workspace job")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--job-ttl-s", job_ttl_s, "Keep a finished job's result this long [s]")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--jobs-kept", c.engine.jobs.max_kept, "Finished job results kept at most")
+      ->capture_default_str()->check(CLI::Range(0, 100000));
+  app.add_option("--job-max-cells", c.engine.jobs.max_cells, "Largest workspace grid of one job [cells]")
+      ->capture_default_str();
+  app.add_flag("--allow-fault-injection", c.engine.allow_fault_injection,
+               "Tests only: let constrained requests crash, hang or kill an Ipopt worker")
+      ->group("");  // hidden
   app.add_option("--test-solve-delay-us", test_delay_us, "Tests only: sleep this long in every solve")
       ->group("");  // hidden
   CLI11_PARSE(app, argc, argv);
@@ -61,6 +82,7 @@ int main(int argc, char** argv) {
   c.engine.warm_cache_idle = std::chrono::milliseconds(static_cast<int64_t>(idle_s * 1000.0));
   c.engine.test_solve_delay = std::chrono::microseconds(static_cast<int64_t>(test_delay_us));
   c.stats_log_period = std::chrono::seconds(stats_s);
+  c.engine.jobs.ttl = std::chrono::milliseconds(static_cast<int64_t>(job_ttl_s * 1000.0));
 
   // Signals are taken synchronously by this thread; every other thread (DDS, workers) inherits the mask.
   sigset_t signals;
@@ -80,10 +102,11 @@ int main(int argc, char** argv) {
   std::string robots;
   for (const auto& r : service->engine().robots()) robots += (robots.empty() ? "" : ",") + r;
   spdlog::info("started: instance={} version={} domain={} profile={} robots=[{}] workers={} queue={} "
-               "deadline={}ms warm_cache={}",
+               "deadline={}ms warm_cache={} ipopt_workers={}{} max_jobs={}",
                service->instance_id(), CONTIMO_VERSION, c.domain, c.profile.empty() ? "loopback" : c.profile,
                robots, service->engine().workers(), c.engine.queue_capacity, deadline_ms,
-               c.engine.warm_cache_capacity);
+               c.engine.warm_cache_capacity, service->engine().ipopt_workers(),
+               c.engine.allow_fault_injection ? " (FAULT INJECTION ON)" : "", c.engine.jobs.max_running);
   std::cout << "contimod ready" << std::endl;  // one line for scripts that wait for start-up
 
   int sig = 0;

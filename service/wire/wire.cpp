@@ -1,5 +1,8 @@
 #include "contimo_wire/wire.hpp"
 
+#include "contimo_wire/constrained_wire.hpp"
+#include "contimo_wire/job_wire.hpp"
+
 #include <cctype>
 #include <cmath>
 
@@ -135,7 +138,8 @@ std::optional<std::string> validate(const contimo_msgs::Request& r) {
   switch (r.op()) {
     case contimo_msgs::OP_IK:
     case contimo_msgs::OP_FK:
-      return validate_vectors(name, r);
+      if (auto v = validate_vectors(name, r)) return v;
+      return validate_constrained(r);  // constrained_wire.cpp
     case contimo_msgs::OP_PLAN:
       if (r.motion_spec().empty()) return "plan: motion_spec is empty (a JSON motion spec, see the README)";
       if (r.motion_spec().size() > max_motion_spec_length)
@@ -143,8 +147,7 @@ std::optional<std::string> validate(const contimo_msgs::Request& r) {
                std::to_string(max_motion_spec_length);
       return std::nullopt;
     case contimo_msgs::OP_JOB_START:
-      if (r.job().empty()) return "job_start: the job goal is missing";
-      return std::nullopt;
+      return validate_job_goal(r);  // job_wire.cpp
     default:
       return std::nullopt;
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "contimo/robot_registry.hpp"
+#include "contimo_service/jobs.hpp"
 #include "contimo_service/metrics.hpp"
 #include "contimo_service/warm_cache.hpp"
 #include "contimo_wire/wire.hpp"
@@ -35,6 +36,12 @@ struct EngineConfig {
   std::chrono::milliseconds warm_cache_idle{std::chrono::minutes(5)};
   std::chrono::milliseconds drain_budget{std::chrono::milliseconds(500)};  //!< at shutdown; then shutting_down
   std::chrono::microseconds test_solve_delay{0};  //!< tests only: extra time per solve (to fill the queue)
+  // Constrained IK (engine_constrained.cpp): Ipopt worker processes, each fed by one thread of its own lane.
+  int ipopt_workers = 2;                          //!< 0: constrained IK is refused (invalid_request)
+  std::string ipopt_worker_path;                  //!< empty: IpoptPool::default_worker_path()
+  bool allow_fault_injection = false;             //!< tests only: obey a request's constrained fault
+  std::size_t constrained_queue_capacity = 64;    //!< constrained requests waiting, beyond which: overloaded
+  JobConfig jobs;                                 //!< long-running jobs (jobs.hpp)
 };
 
 //! Sends a finished reply. Called from intake and worker threads concurrently: must be thread-safe.
@@ -69,6 +76,12 @@ class Engine {
   bool stopping() const { return stopping_.load(); }
   const Metrics& metrics() const { return metrics_; }
   WarmCache& warm_cache() { return cache_; }
+  int ipopt_workers() const;                //!< constrained-IK worker processes (0: off)
+  std::uint64_t ipopt_restarts() const;     //!< workers replaced since start
+  int jobs_running() const { return jobs_->running(); }
+  int jobs_kept() const { return jobs_->kept(); }
+  //! Drops idle warm-start entries and expired job results (the status loop calls it every second).
+  void expire_caches();
 
  private:
   struct Job {
@@ -83,6 +96,19 @@ class Engine {
   void solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply);
   //! ik/fk with the constant-curvature model and the client's warm start.
   void solve_kinematics(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
+  // Constrained IK (engine_constrained.cpp): its own queue and threads, Ipopt only in the pool's processes.
+  struct ConstrainedLane;
+  struct LaneDeleter {  // the lane is complete only in engine_constrained.cpp
+    void operator()(ConstrainedLane* lane) const;
+  };
+  void make_constrained_lane(const std::string& robot_dir);
+  void start_constrained_lane();
+  void stop_constrained_lane();
+  void submit_constrained(contimo_msgs::Request&& request, const Route& route, Clock::time_point received,
+                          Clock::time_point deadline);
+  void constrained_loop(std::size_t index);
+  void solve_constrained(const RobotModel& model, const contimo_msgs::Request& r, Clock::time_point deadline,
+                         contimo_msgs::Reply& reply);
   void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
                  wire::Code code, std::string message);
   void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
@@ -107,6 +133,8 @@ class Engine {
 
   Metrics metrics_;
   WarmCache cache_;
+  std::unique_ptr<ConstrainedLane, LaneDeleter> constrained_;  // null with ipopt_workers = 0
+  std::unique_ptr<JobManager> jobs_;
 };
 
 }  // namespace contimo::service

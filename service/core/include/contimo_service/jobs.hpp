@@ -1,0 +1,79 @@
+#pragma once
+//! Long-running jobs (workspace analysis) with the goal/feedback/result/cancel pattern. Each running job has
+//! its own thread; at most `max_running` run at once (more: overloaded). Progress goes to the client as
+//! OP_JOB_FEEDBACK replies on the start request's route; finished results are kept for `ttl`, at most
+//! `max_kept` of them, for OP_JOB_RESULT. Thread-safe; start/result/cancel never block on a job.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo/workspace.hpp"
+#include "contimo.h"
+#include <fastdds/rtps/common/SampleIdentity.h>
+
+namespace contimo::service {
+
+struct JobConfig {
+  int max_running = 1;                        //!< jobs computing at once (each uses `threads` cores)
+  std::size_t max_kept = 32;                  //!< finished jobs kept for collection; the oldest go first
+  std::chrono::milliseconds ttl{std::chrono::minutes(10)};  //!< a finished job's result is kept this long
+  std::chrono::milliseconds feedback_period{std::chrono::milliseconds(250)};  //!< at most this often
+  std::chrono::milliseconds max_duration{std::chrono::minutes(5)};  //!< a job running longer fails
+  std::uint64_t max_cells = 20'000'000;       //!< grid cells of one workspace job (~1 byte each while running)
+  int threads = 1;                            //!< grid threads per job (the solver threads keep the rest)
+};
+
+class JobManager {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using Route = eprosima::fastrtps::rtps::SampleIdentity;
+  //! Sends a reply for a request (fills ids and op from the request, records metrics). Thread-safe.
+  using Finish = std::function<void(const contimo_msgs::Request&, const Route&, Clock::time_point, contimo_msgs::Reply&)>;
+  //! Sends a feedback reply as it is (ids and op already set). Thread-safe.
+  using Send = std::function<void(const Route&, contimo_msgs::Reply&)>;
+
+  //! `robots`: for descriptions only (each job builds its own model); must outlive the manager.
+  JobManager(JobConfig config, const RobotRegistry& robots, Finish finish, Send send);
+  ~JobManager();  //!< stop()
+  JobManager(const JobManager&) = delete;
+  JobManager& operator=(const JobManager&) = delete;
+
+  //! OP_JOB_START, OP_JOB_RESULT, OP_JOB_CANCEL (validated by wire::validate). Always replies once.
+  void submit(const contimo_msgs::Request& request, const Route& route, Clock::time_point received);
+  //! Cancels every running job and joins their threads (each sends its final feedback). Idempotent.
+  void stop();
+  //! Drops results past their TTL and joins finished threads (the status loop calls it every second).
+  void expire(Clock::time_point now = Clock::now());
+
+  int running() const;
+  int kept() const;  //!< finished jobs still kept
+
+ private:
+  struct Job;
+  void start(const contimo_msgs::Request& request, const Route& route, Clock::time_point received);
+  void run(const std::shared_ptr<Job>& job);
+  void describe(const Job& job, contimo_msgs::JobReply& out, bool with_result) const;
+  void refuse(const contimo_msgs::Request& request, const Route& route, Clock::time_point received, int32_t code,
+              std::string message);
+  std::shared_ptr<Job> find(std::uint64_t id);
+
+  JobConfig config_;
+  const RobotRegistry& robots_;
+  Finish finish_;
+  Send send_;
+  mutable std::mutex mutex_;
+  std::map<std::uint64_t, std::shared_ptr<Job>> jobs_;
+  std::mt19937_64 ids_;
+  bool stopped_ = false;
+};
+
+}  // namespace contimo::service

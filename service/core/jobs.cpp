@@ -1,0 +1,265 @@
+#include "contimo_service/jobs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "contimo_wire/job_wire.hpp"
+#include "contimo_wire/wire.hpp"
+
+namespace contimo::service {
+
+struct JobManager::Job {
+  std::uint64_t id = 0;
+  contimo_msgs::Request start;  // ids, robot and goal of the start request (feedback goes to its route)
+  Route route;
+  WorkspaceRequest request;
+  std::unique_ptr<RobotModel> model;  // the job's own: solver models are not shared between threads
+  Clock::time_point started = Clock::now();
+  std::atomic<bool> cancel{false};
+  std::atomic<bool> timed_out{false};
+  std::atomic<bool> done{false};
+  std::atomic<double> progress{0.0};
+  // Under the manager's mutex:
+  int32_t state = contimo_msgs::JOB_RUNNING;
+  Clock::time_point finished{};
+  double elapsed_s = 0.0;
+  std::string message;
+  contimo_msgs::WorkspaceResultMsg result;  // packed (1 bit per cell): what is kept is 1/8 of the grid
+  std::thread thread;
+};
+
+namespace {
+
+contimo_msgs::Reply job_reply(int32_t code, std::string message) {
+  contimo_msgs::Reply r;
+  r.status(code);
+  r.message(std::move(message));
+  return r;
+}
+
+double seconds(JobManager::Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+JobManager::JobManager(JobConfig config, const RobotRegistry& robots, Finish finish, Send send)
+    : config_(config), robots_(robots), finish_(std::move(finish)), send_(std::move(send)),
+      ids_(std::random_device{}()) {}
+
+JobManager::~JobManager() { stop(); }
+
+void JobManager::refuse(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
+                        int32_t code, std::string message) {
+  contimo_msgs::Reply r = job_reply(code, std::move(message));
+  finish_(request, route, received, r);
+}
+
+std::shared_ptr<JobManager::Job> JobManager::find(std::uint64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = jobs_.find(id);
+  return it == jobs_.end() ? nullptr : it->second;
+}
+
+void JobManager::describe(const Job& job, contimo_msgs::JobReply& out, bool with_result) const {
+  out.job_id(job.id);
+  out.kind(contimo_msgs::JOB_WORKSPACE);
+  out.state(job.state);
+  out.progress(job.progress.load());
+  out.elapsed_s(job.state == contimo_msgs::JOB_RUNNING ? seconds(Clock::now() - job.started) : job.elapsed_s);
+  if (with_result && job.state == contimo_msgs::JOB_COMPLETED) out.workspace({job.result});
+}
+
+void JobManager::submit(const contimo_msgs::Request& request, const Route& route, Clock::time_point received) {
+  const auto code = [](wire::Code c) { return static_cast<int32_t>(c); };
+  if (request.op() == contimo_msgs::OP_JOB_START) {
+    start(request, route, received);
+    return;
+  }
+  expire();
+  std::shared_ptr<Job> job = find(request.job_id());
+  const char* op = wire::to_string(request.op());
+  if (!job) {
+    refuse(request, route, received, code(wire::Code::invalid_request),
+           std::string(op) + ": unknown or expired job id " + std::to_string(request.job_id()) +
+               " (finished jobs are kept " + std::to_string(config_.ttl.count() / 1000) + " s)");
+    return;
+  }
+  if (request.op() == contimo_msgs::OP_JOB_CANCEL) job->cancel.store(true);  // polled by the job every 10 ms
+  contimo_msgs::Reply r = job_reply(code(wire::Code::ok), "");
+  contimo_msgs::JobReply jr;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    describe(*job, jr, request.op() == contimo_msgs::OP_JOB_RESULT);
+    if (request.op() == contimo_msgs::OP_JOB_CANCEL && job->state == contimo_msgs::JOB_RUNNING)
+      r.message("cancel requested: the job's final feedback says when it stopped");
+    else if (job->state != contimo_msgs::JOB_RUNNING)
+      r.message(job->message);
+  }
+  r.job({jr});
+  finish_(request, route, received, r);
+}
+
+void JobManager::start(const contimo_msgs::Request& request, const Route& route, Clock::time_point received) {
+  const auto code = [](wire::Code c) { return static_cast<int32_t>(c); };
+  const RobotModel* robot = robots_.find(request.robot());
+  if (!robot) {
+    std::string known;
+    for (const auto& n : robots_.names()) known += (known.empty() ? "" : ", ") + n;
+    refuse(request, route, received, code(wire::Code::invalid_request),
+           "job_start: unknown robot '" + request.robot() + "' (known: " + known + ")");
+    return;
+  }
+  auto job = std::make_shared<Job>();
+  job->start = request;
+  job->route = route;
+  job->request = wire::to_workspace(request.job()[0], robot->type());
+  job->request.threads = config_.threads;
+  const std::uint64_t cells = workspace_cells(*robot, job->request);
+  if (cells == 0 || cells > config_.max_cells) {
+    const double dims = robot->type() == RobotType::cdr ? 3.0 : 2.0;
+    const double coarser = job->request.resolution * std::pow(static_cast<double>(cells) / static_cast<double>(config_.max_cells), 1.0 / dims);
+    refuse(request, route, received, code(wire::Code::invalid_request),
+           "job_start: a grid of " + std::to_string(cells) + " cells at " + std::to_string(job->request.resolution) +
+               " m is more than this daemon's limit of " + std::to_string(config_.max_cells) +
+               " cells; use a resolution of at least " + std::to_string(coarser) + " m");
+    return;
+  }
+  expire();
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (stopped_) {
+    lock.unlock();
+    refuse(request, route, received, code(wire::Code::shutting_down), "job_start: the service is shutting down");
+    return;
+  }
+  int running = 0;
+  for (const auto& [id, j] : jobs_) running += j->state == contimo_msgs::JOB_RUNNING;
+  if (running >= config_.max_running) {
+    lock.unlock();
+    refuse(request, route, received, code(wire::Code::overloaded),
+           "job_start: " + std::to_string(running) + " job(s) running, the most this daemon runs at once; retry later");
+    return;
+  }
+  do job->id = ids_() >> 1;  // random, so ids are not guessable from one's own; 63 bits, never 0
+  while (job->id == 0 || jobs_.count(job->id));
+  job->model = make_model(robot->description());
+  jobs_.emplace(job->id, job);
+  contimo_msgs::JobReply jr;
+  describe(*job, jr, false);
+  job->thread = std::thread([this, job] { run(job); });
+  lock.unlock();
+  contimo_msgs::Reply r = job_reply(code(wire::Code::ok), "");
+  r.job({jr});
+  finish_(request, route, received, r);
+}
+
+void JobManager::run(const std::shared_ptr<Job>& job) {
+  auto feedback = [&](int32_t state, const std::string& message) {
+    contimo_msgs::Reply r = job_reply(static_cast<int32_t>(wire::Code::ok), message);
+    r.client_id(job->start.client_id());
+    r.request_id(job->start.request_id());
+    r.op(contimo_msgs::OP_JOB_FEEDBACK);
+    r.sent_ns(job->start.sent_ns());
+    contimo_msgs::JobReply jr;
+    jr.job_id(job->id);
+    jr.kind(contimo_msgs::JOB_WORKSPACE);
+    jr.state(state);
+    jr.progress(job->progress.load());
+    jr.elapsed_s(seconds(Clock::now() - job->started));
+    r.job({jr});
+    send_(job->route, r);
+  };
+  Clock::time_point last_sent{};
+  // analyse_workspace calls this at least every 0.25 s from this thread: feedback at most every period.
+  auto progress = [&](const WorkspaceProgress& p) {
+    job->progress.store(p.fraction());
+    const auto now = Clock::now();
+    if (now - job->started > config_.max_duration && !job->cancel.load()) {
+      job->timed_out.store(true);
+      job->cancel.store(true);
+    }
+    if (now - last_sent >= config_.feedback_period) {
+      last_sent = now;
+      feedback(contimo_msgs::JOB_RUNNING, "");
+    }
+  };
+  WorkspaceResult w = analyse_workspace(*job->model, job->request, &job->cancel, progress);
+  contimo_msgs::WorkspaceResultMsg packed;
+  int32_t state = contimo_msgs::JOB_FAILED;
+  std::string message = w.message;
+  if (w.outcome == WorkspaceOutcome::completed) {
+    state = contimo_msgs::JOB_COMPLETED;
+    wire::to_msg(w, packed);
+    message.clear();
+  } else if (w.outcome == WorkspaceOutcome::cancelled && job->timed_out.load()) {
+    message = "the job ran longer than this daemon's limit of " +
+              std::to_string(config_.max_duration.count() / 1000) + " s";
+  } else if (w.outcome == WorkspaceOutcome::cancelled) {
+    state = contimo_msgs::JOB_CANCELLED;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job->result = std::move(packed);
+    job->message = message;
+    job->elapsed_s = seconds(Clock::now() - job->started);
+    job->finished = Clock::now();
+    job->state = state;
+  }
+  job->done.store(true);
+  feedback(state, message);  // the final one: completed (collect with job_result), cancelled or failed
+}
+
+void JobManager::expire(Clock::time_point now) {
+  std::vector<std::shared_ptr<Job>> gone;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::pair<Clock::time_point, std::uint64_t>> finished;
+    for (auto it = jobs_.begin(); it != jobs_.end();) {
+      Job& j = *it->second;
+      if (j.state != contimo_msgs::JOB_RUNNING && now - j.finished > config_.ttl) {
+        gone.push_back(it->second);
+        it = jobs_.erase(it);
+        continue;
+      }
+      if (j.state != contimo_msgs::JOB_RUNNING) finished.emplace_back(j.finished, it->first);
+      ++it;
+    }
+    std::sort(finished.begin(), finished.end());
+    for (std::size_t k = 0; finished.size() - k > config_.max_kept; ++k) {
+      gone.push_back(jobs_[finished[k].second]);
+      jobs_.erase(finished[k].second);
+    }
+  }
+  // A finished job's thread has at most its last feedback left to send: joining is quick. Outside the lock.
+  for (auto& j : gone)
+    if (j->thread.joinable()) j->thread.join();
+}
+
+void JobManager::stop() {
+  std::vector<std::shared_ptr<Job>> all;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+    for (auto& [id, j] : jobs_) {
+      j->cancel.store(true);
+      all.push_back(j);
+    }
+  }
+  for (auto& j : all)
+    if (j->thread.joinable()) j->thread.join();
+}
+
+int JobManager::running() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  int n = 0;
+  for (const auto& [id, j] : jobs_) n += j->state == contimo_msgs::JOB_RUNNING;
+  return n;
+}
+
+int JobManager::kept() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  int n = 0;
+  for (const auto& [id, j] : jobs_) n += j->state != contimo_msgs::JOB_RUNNING;
+  return n;
+}
+
+}  // namespace contimo::service
