@@ -5,7 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include <atomic>
+
+#include "contimo/constrained_ik.hpp"
 #include "contimo/robot_description.hpp"
+#include "contimo/workspace.hpp"
 #include "contimo/trajectory.hpp"
 #include "contimo/types.hpp"
 
@@ -26,6 +30,17 @@ class Backend {
   //! A checked trajectory; throws std::runtime_error where the backend cannot plan.
   virtual Trajectory plan(const std::string& /*robot*/, const MotionSpec& /*spec*/) {
     throw std::runtime_error("the daemon does not serve 'plan' yet; run with --local");
+  }
+  //! Constrained IK by the daemon's Ipopt pool (--local solves in cmd_constrained.cpp instead).
+  virtual ConstrainedIkResult constrained_ik(const std::string& /*robot*/, const ConstrainedIkRequest& /*request*/,
+                                             double& /*solve_time_us*/) {
+    throw std::runtime_error("constrained IK needs the daemon or --local");
+  }
+  //! A workspace job on the daemon; `cancel` (set from SIGINT) cancels it. Throws std::runtime_error when the
+  //! job fails.
+  virtual WorkspaceResult workspace(const std::string& /*robot*/, const WorkspaceRequest& /*request*/,
+                                    const WorkspaceProgressFn& /*progress*/, const std::atomic<bool>* /*cancel*/) {
+    throw std::runtime_error("workspace analysis needs the daemon or --local");
   }
 };
 

@@ -11,7 +11,7 @@ namespace contimo::cli {
 
 void add_constrained_option(CLI::App& ik, ConstrainedCliOptions& o) {
   ik.add_option("--constrained", o.policy,
-                "Constrained IK (--local): 'always' runs Ipopt, 'fallback' only when Newton's answer is out of "
+                "Constrained IK (Ipopt: the daemon worker pool, or this process with --local): 'always' runs Ipopt, 'fallback' only when Newton's answer is out of "
                 "reach or limits (default when given without a value)")
       ->expected(0, 1)
       ->default_str("fallback")
@@ -22,19 +22,27 @@ void add_constrained_option(CLI::App& ik, ConstrainedCliOptions& o) {
 
 int run_constrained_ik(Backend& backend, const std::string& robot, const IkRequest& request,
                        const ConstrainedCliOptions& o, bool json, bool local) {
-  if (!local) throw CLI::ValidationError("--constrained", "needs --local (the daemon's pool is not wired yet)");
-  const std::unique_ptr<RobotModel> model = make_model(backend.describe(robot));
   ConstrainedIkRequest r;
   r.target = request.target;
   r.seed = request.seed;
   r.policy = o.policy == "always" ? ConstrainedPolicy::always : ConstrainedPolicy::fallback;
   r.options.min_singularity = o.min_singularity;
   r.options.interference = !o.no_interference;
-  const auto t0 = std::chrono::steady_clock::now();
-  const ConstrainedIkResult c = ConstrainedIk(*model).solve(r);
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  ConstrainedIkResult c;
+  double us = 0.0;
+  std::string name;
+  if (local) {
+    const std::unique_ptr<RobotModel> model = make_model(backend.describe(robot));
+    name = model->name();
+    const auto t0 = std::chrono::steady_clock::now();
+    c = ConstrainedIk(*model).solve(r);
+    us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  } else {
+    name = backend.describe(robot).name;  // as --local prints it (and an unknown robot fails the same way)
+    c = backend.constrained_ik(robot, r, us);
+  }
   if (json) {
-    nlohmann::json j = nlohmann::json::parse(solution_json(model->name(), "ik", c.solution, us));
+    nlohmann::json j = nlohmann::json::parse(solution_json(name, "ik", c.solution, us));
     nlohmann::json active = nlohmann::json::array();
     for (const ActiveConstraint& a : c.active) active.push_back({{"name", a.name}, {"value", a.value}, {"bound", a.bound}});
     j["constrained"] = {{"policy", o.policy == "always" ? "always" : "fallback"}, {"distance_m", c.distance},
@@ -42,7 +50,7 @@ int run_constrained_ik(Backend& backend, const std::string& robot, const IkReque
                         {"ipopt_status", c.ipopt_status_name}, {"ipopt_iterations", c.ipopt_iterations}};
     std::cout << j.dump() << std::endl;
   } else {
-    std::cout << solution_text(model->name(), "ik (constrained)", c.solution, us);
+    std::cout << solution_text(name, "ik (constrained)", c.solution, us);
     std::cout << "  constrained     distance " << c.distance << " m, largest violation " << c.max_violation
               << ", " << (c.used_ipopt ? "Ipopt " + c.ipopt_status_name + " in " + std::to_string(c.ipopt_iterations) +
                                              " iterations"

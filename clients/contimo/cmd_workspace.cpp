@@ -1,5 +1,7 @@
 #include "cmd_workspace.hpp"
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +14,17 @@ namespace contimo::cli {
 namespace {
 
 constexpr double kSeedVolumeMm3 = 9.47e7;  // seed 000, section 2.2
+
+// Ctrl-C cancels the analysis (the daemon's job, or the local one) instead of killing the process, so a
+// daemon job does not go on computing for nobody.
+std::atomic<bool> g_interrupted{false};
+void on_sigint(int) { g_interrupted.store(true); }
+void install_sigint() {
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+}
 
 void progress_bar(const WorkspaceProgress& p) {
   const int width = 30, filled = static_cast<int>(p.fraction() * width + 0.5);
@@ -35,7 +48,7 @@ void write_file(const std::string& path, const std::string& text) {
 }  // namespace
 
 CLI::App* add_workspace_command(CLI::App& app, WorkspaceOptions& o) {
-  auto* w = app.add_subcommand("workspace", "Workspace analysis (--local): CDR volume, planar area at --phi");
+  auto* w = app.add_subcommand("workspace", "Workspace analysis (a daemon job, or this process with --local): CDR volume, planar area at --phi");
   w->add_option("--resolution", o.resolution, "Grid spacing [m] (default 0.005 for cdr, 0.001 for planar)")
       ->check(CLI::Range(1e-4, 0.1));
   w->add_option("--phi", o.phi, "Planar: platform orientation [rad]")->capture_default_str();
@@ -48,9 +61,10 @@ CLI::App* add_workspace_command(CLI::App& app, WorkspaceOptions& o) {
 }
 
 int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOptions& o, bool json, bool local) {
-  if (!local) throw CLI::ValidationError("workspace", "needs --local (the daemon's workspace job is not wired yet)");
+  // The model is built here for its type and name even without --local: the daemon serves the same files.
   const std::unique_ptr<RobotModel> model = make_model(backend.describe(robot));
   const bool cdr = model->type() == RobotType::cdr;
+  install_sigint();
   WorkspaceRequest req;
   req.resolution = o.resolution.value_or(cdr ? 0.005 : 0.001);
   req.phi = o.phi;
@@ -61,8 +75,13 @@ int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOpt
   std::vector<WorkspaceResult> results;
   for (bool inter : modes) {
     req.interference = inter;
-    WorkspaceResult w = analyse_workspace(*model, req, nullptr, progress_bar);
+    WorkspaceResult w = local ? analyse_workspace(*model, req, &g_interrupted, progress_bar)
+                              : backend.workspace(robot, req, progress_bar, &g_interrupted);
     std::fprintf(stderr, "\n");
+    if (g_interrupted.load()) {
+      std::fprintf(stderr, "contimo: workspace cancelled (Ctrl-C)\n");
+      return 130;
+    }
     if (w.outcome != WorkspaceOutcome::completed) throw std::runtime_error("workspace: " + w.message);
     results.push_back(std::move(w));
   }

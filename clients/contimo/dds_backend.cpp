@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "contimo_client/client.hpp"
+#include "contimo_wire/job_wire.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -23,6 +24,34 @@ class DdsBackend final : public Backend {
 
   Timed ik(const std::string& robot, const IkRequest& r) override { return timed("ik", client_.ik(robot, r, call_)); }
   Timed fk(const std::string& robot, const FkRequest& r) override { return timed("fk", client_.fk(robot, r, call_)); }
+
+  ConstrainedIkResult constrained_ik(const std::string& robot, const ConstrainedIkRequest& r, double& us) override {
+    client::Result res = client_.constrained_ik(robot, r, call_);
+    us = res.solve_time_us;
+    timed("ik", res);  // throws on service statuses and unknown robots, as for ik
+    return client::constrained_of(res);
+  }
+
+  WorkspaceResult workspace(const std::string& robot, const WorkspaceRequest& r, const WorkspaceProgressFn& progress,
+                            const std::atomic<bool>* cancel) override {
+    auto bar = [&](double fraction, double elapsed) {
+      if (progress) progress({static_cast<std::size_t>(fraction * 1000.0 + 0.5), 1000, elapsed});
+    };
+    client::JobOutcome job = client::run_workspace_job(client_, robot, r, bar, cancel, call_);
+    if (job.code != Code::ok) {
+      if (job.code == Code::invalid_request) throw std::runtime_error(strip(job.message, "job_start"));
+      client::Result failed;
+      failed.code = job.code;
+      failed.message = job.message;
+      throw failure(failed);
+    }
+    if (job.state == contimo_msgs::JOB_COMPLETED && job.workspace) return std::move(*job.workspace);
+    WorkspaceResult w;
+    w.outcome = job.state == contimo_msgs::JOB_CANCELLED ? WorkspaceOutcome::cancelled : WorkspaceOutcome::invalid_request;
+    w.message = std::string("the daemon's job ") + wire::job_state_name(job.state) +
+                (job.message.empty() ? "" : ": " + job.message);
+    return w;
+  }
 
   RobotDescription describe(const std::string& robot) override {
     client::Result r = client_.describe(robot, call_);
@@ -69,6 +98,10 @@ nlohmann::json status_json(const contimo_msgs::ServiceStatus& s) {
   j["in_flight"] = s.in_flight();
   j["received"] = s.received();
   j["shutting_down"] = s.shutting_down();
+  j["ipopt_workers"] = s.ipopt_workers();
+  j["ipopt_restarts"] = s.ipopt_restarts();
+  j["jobs_running"] = s.jobs_running();
+  j["jobs_kept"] = s.jobs_kept();
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& c : s.counts())
     counts[c.op()][wire::to_string(static_cast<Code>(c.status()))] = c.count();
@@ -108,6 +141,8 @@ int run_status(const DdsOptions& options, bool json) {
                 "  in flight   %d\n  received    %llu\n",
                 s.uptime_s(), robots.c_str(), s.workers(), s.queue_depth(), s.queue_capacity(), s.in_flight(),
                 static_cast<unsigned long long>(s.received()));
+    std::printf("  ipopt       %d workers, %llu restarts\n  jobs        %d running, %d kept\n", s.ipopt_workers(),
+                static_cast<unsigned long long>(s.ipopt_restarts()), s.jobs_running(), s.jobs_kept());
     for (const auto& cnt : s.counts())
       std::printf("  %-9s %-18s %llu\n", cnt.op().c_str(), wire::to_string(static_cast<Code>(cnt.status())),
                   static_cast<unsigned long long>(cnt.count()));

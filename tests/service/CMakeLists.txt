@@ -27,3 +27,29 @@ contimo_target_options(test_service_e2e)
 # (DISCOVERY_TIMEOUT is an option of gtest_discover_tests: after PROPERTIES it swallowed ENVIRONMENT.)
 gtest_discover_tests(test_service_e2e DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# Constrained IK through the Ipopt pool and workspace jobs, at the engine (no DDS). The reference answers need
+# Ipopt in this test process (contimo::constrained, one solve at a time); the daemon never links it.
+add_executable(test_service_engine_constrained test_engine_constrained.cpp)
+target_link_libraries(test_service_engine_constrained PRIVATE contimo_service_core contimo::constrained GTest::gtest_main)
+add_dependencies(test_service_engine_constrained contimo-ipopt-worker)
+contimo_target_options(test_service_engine_constrained)
+gtest_discover_tests(test_service_engine_constrained DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service;constrained" TIMEOUT 60
+                     ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
+
+# End to end with real processes: constrained IK from several client processes, fault injection through the
+# daemon, workspace jobs over DDS and the CLI with and without --local.
+add_executable(contimo_constrained_client constrained_client.cpp)
+target_link_libraries(contimo_constrained_client PRIVATE contimo::client contimo::constrained CLI11::CLI11)
+contimo_target_options(contimo_constrained_client)
+add_executable(test_service_e2e_constrained test_e2e_constrained.cpp)
+target_link_libraries(test_service_e2e_constrained PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_service_e2e_constrained PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                           CONSTRAINED_CLIENT_PATH="$<TARGET_FILE:contimo_constrained_client>"
+                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
+add_dependencies(test_service_e2e_constrained contimod contimo_constrained_client contimo contimo-ipopt-worker)
+contimo_target_options(test_service_e2e_constrained)
+gtest_discover_tests(test_service_e2e_constrained DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service;constrained" TIMEOUT 60 RUN_SERIAL TRUE
+                     ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")

@@ -2,6 +2,7 @@
 //! The C++ client of contimod: typed synchronous and asynchronous (future) calls with timeouts.
 //! A Client owns one DDS participant; it is thread-safe (many threads may call one Client).
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -12,7 +13,9 @@
 #include <vector>
 
 #include "contimo.h"
+#include "contimo/constrained_ik.hpp"
 #include "contimo/robot_description.hpp"
+#include "contimo/workspace.hpp"
 #include "contimo/types.hpp"
 #include "contimo_wire/wire.hpp"
 
@@ -83,6 +86,19 @@ class Client {
   Result ping(const CallOptions& o = {});
   Result describe(const std::string& robot, const CallOptions& o = {});
 
+  //! Constrained IK (client_constrained.cpp): the daemon's Ipopt worker pool. Result.solution as for ik;
+  //! constrained_of(result) gives distance, active constraints, ... With CallOptions::warm_start the daemon
+  //! warm-starts Ipopt from this client's previous constrained answer for the robot.
+  std::future<Result> constrained_ik_async(const std::string& robot, const ConstrainedIkRequest& request,
+                                           const CallOptions& o = {});
+  Result constrained_ik(const std::string& robot, const ConstrainedIkRequest& request, const CallOptions& o = {});
+
+  //! Jobs (client_jobs.cpp). job_of(result) gives the id and state; job_result's carries the workspace
+  //! (workspace_of) once completed. Progress arrives through on_feedback.
+  Result job_start_workspace(const std::string& robot, const WorkspaceRequest& request, const CallOptions& o = {});
+  Result job_result(uint64_t job_id, const CallOptions& o = {});
+  Result job_cancel(uint64_t job_id, const CallOptions& o = {});
+
   //! Called (on the DDS reader thread, keep it short) for every job feedback reply (op OP_JOB_FEEDBACK) of
   //! this client; replaces the previous handler; an empty function removes it. The handler must not call
   //! this Client (it runs under the client's lock).
@@ -98,6 +114,26 @@ class Client {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+//! The constrained section of a constrained_ik result (only the solution when the reply has none).
+ConstrainedIkResult constrained_of(const Result& r);
+//! The job section of a job reply, if any.
+std::optional<contimo_msgs::JobReply> job_of(const Result& r);
+//! The workspace a completed job's result carries, if any.
+std::optional<WorkspaceResult> workspace_of(const Result& r);
+
+//! A whole workspace job: start, progress (fraction, elapsed s) from the feedback, cancel when `*cancel`
+//! becomes true, then the result. Installs its own on_feedback handler for the call (and removes it).
+struct JobOutcome {
+  Code code = Code::internal;          //!< of the last call (start, cancel or result)
+  std::string message;
+  uint64_t job_id = 0;
+  int32_t state = -1;                  //!< JOB_*; -1 when the job never started
+  std::optional<WorkspaceResult> workspace;  //!< when completed
+};
+JobOutcome run_workspace_job(Client& client, const std::string& robot, const WorkspaceRequest& request,
+                             const std::function<void(double fraction, double elapsed_s)>& progress,
+                             const std::atomic<bool>* cancel, const CallOptions& o = {});
 
 //! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
 RobotDescription description_of(const Result& r);

@@ -1,0 +1,254 @@
+// End to end, real processes on loopback (one DDS domain per test): constrained IK from several client
+// processes through contimod's Ipopt pool, injected worker faults seen on the status topic, workspace jobs
+// with feedback and cancel, and the `contimo` CLI giving the same output with and without --local.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo_client/client.hpp"
+#include "contimo_wire/job_wire.hpp"
+
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
+
+namespace {
+
+using namespace contimo;
+using client::Code;
+using Clock = std::chrono::steady_clock;
+using Ms = std::chrono::milliseconds;
+
+//! A child process, killed (SIGKILL) at the end of the test if still running (as in test_e2e.cpp).
+class Process {
+ public:
+  explicit Process(std::vector<std::string> args) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+  }
+  ~Process() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool running() { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
+  int wait(Ms timeout) {
+    const auto end = Clock::now() + timeout;
+    for (;;) {
+      int st = 0;
+      if (waitpid(pid_, &st, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+      }
+      if (Clock::now() > end) return -1;
+      std::this_thread::sleep_for(Ms(5));
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+int test_domain() {
+  static const int d = 160 + static_cast<int>(getpid() % 70);  // 160..229: clear of test_e2e's 10..159
+  return d;
+}
+
+std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
+  setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0:handle_segv=0", 0);
+  std::vector<std::string> a = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "error"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+client::ClientOptions on(int domain) { return client::ClientOptions{domain, "", ""}; }
+
+client::Result constrained(client::Client& c, const std::string& fault, Ms deadline = Ms(1000)) {
+  contimo_msgs::Request r;
+  r.robot("cdr");
+  wire::fill_ik(IkRequest{Vec3(0.4, 0.0, -0.175), std::nullopt}, r);
+  contimo_msgs::ConstrainedSpec s;
+  s.policy(contimo_msgs::IK_CONSTRAINED_ALWAYS);
+  s.fault(fault);
+  r.constrained({s});
+  client::CallOptions o;
+  o.timeout = Ms(5000);
+  o.deadline = deadline;
+  o.warm_start = false;
+  return c.send_async(r, o).get();
+}
+
+uint64_t restarts_on_status(client::Client& c, uint64_t at_least) {
+  const auto end = Clock::now() + Ms(4000);  // the status topic is published every second
+  uint64_t n = 0;
+  while (Clock::now() < end) {
+    auto st = c.status(Ms(1500));
+    if (!st.empty()) n = st[0].ipopt_restarts();
+    if (n >= at_least) break;
+    std::this_thread::sleep_for(Ms(200));
+  }
+  return n;
+}
+
+TEST(ConstrainedE2E, ConcurrentConstrainedRequestsFromTwoClientProcessesAllSucceed) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain, {"--ipopt-workers", "2"}));
+  client::Client probe(on(domain));
+  ASSERT_TRUE(probe.wait_for_service(Ms(10000)));
+  std::vector<std::unique_ptr<Process>> clients;
+  for (int i = 0; i < 3; ++i)
+    clients.push_back(std::make_unique<Process>(std::vector<std::string>{
+        CONSTRAINED_CLIENT_PATH, "--domain", std::to_string(domain), "--count", "24", "--seed", std::to_string(i + 1)}));
+  for (auto& c : clients) EXPECT_EQ(c->wait(Ms(60000)), 0);
+  auto st = probe.status(Ms(3000));
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_EQ(st[0].ipopt_workers(), 2);
+  EXPECT_EQ(st[0].ipopt_restarts(), 0u);
+}
+
+TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheRestart) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain, {"--ipopt-workers", "1", "--allow-fault-injection"}));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  ASSERT_EQ(constrained(c, "").code, Code::nearest_feasible);
+  struct Case {
+    const char* fault;
+    Code want;
+  } cases[] = {{"crash", Code::internal}, {"hang", Code::deadline_exceeded}, {"exit0", Code::internal}};
+  uint64_t restarts = 0;
+  for (const Case& k : cases) {
+    const client::Result bad = constrained(c, k.fault, Ms(400));
+    EXPECT_EQ(bad.code, k.want) << k.fault << ": " << bad.message;
+    const client::Result next = constrained(c, "");
+    EXPECT_EQ(next.code, Code::nearest_feasible) << k.fault << ": " << next.message;
+    EXPECT_EQ(restarts_on_status(c, ++restarts), restarts) << k.fault;
+  }
+  EXPECT_TRUE(daemon.running());
+  EXPECT_EQ(c.ping().code, Code::ok);
+}
+
+TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  // Completed: planar, coarse, through the library's whole-job helper.
+  WorkspaceRequest planar;
+  planar.resolution = 0.004;
+  int progress_calls = 0;
+  client::JobOutcome done = client::run_workspace_job(c, "planar", planar, [&](double, double) { ++progress_calls; },
+                                                      nullptr);
+  ASSERT_EQ(done.code, Code::ok) << done.message;
+  ASSERT_EQ(done.state, contimo_msgs::JOB_COMPLETED);
+  ASSERT_TRUE(done.workspace);
+  const RobotRegistry reg = RobotRegistry::load_directory(default_robot_dir());
+  const WorkspaceResult want = analyse_workspace(*reg.find("planar"), planar);
+  EXPECT_EQ(done.workspace->inside, want.inside);
+  EXPECT_GT(progress_calls, 0);
+  // Collectable again later by id, from another client.
+  client::Client other(on(domain));
+  ASSERT_TRUE(other.wait_for_service(Ms(10000)));
+  const client::Result again = other.job_result(done.job_id);
+  ASSERT_EQ(again.code, Code::ok) << again.message;
+  ASSERT_TRUE(client::workspace_of(again));
+  EXPECT_EQ(client::workspace_of(again)->count, want.count);
+  EXPECT_EQ(other.job_result(done.job_id ^ 0x5a5a).code, Code::invalid_request);
+
+  // Cancelled: CDR at 5 mm runs for seconds. Feedback gaps and the cancel's latency measured here.
+  std::mutex m;
+  std::vector<std::pair<Clock::time_point, contimo_msgs::JobReply>> fb;
+  c.on_feedback([&](const contimo_msgs::Reply& r) {
+    std::lock_guard<std::mutex> lock(m);
+    if (!r.job().empty()) fb.emplace_back(Clock::now(), r.job()[0]);
+  });
+  WorkspaceRequest cdr;
+  cdr.resolution = 0.005;
+  const client::Result start = c.job_start_workspace("cdr", cdr);
+  ASSERT_EQ(start.code, Code::ok) << start.message;
+  const uint64_t id = client::job_of(start)->job_id();
+  const auto t_start = Clock::now();
+  std::this_thread::sleep_for(Ms(2500));
+  const auto t_cancel = Clock::now();
+  ASSERT_EQ(c.job_cancel(id).code, Code::ok);
+  std::optional<Clock::time_point> t_end;
+  int32_t end_state = -1;
+  while (!t_end && Clock::now() - t_cancel < Ms(2000)) {
+    std::this_thread::sleep_for(Ms(1));
+    std::lock_guard<std::mutex> lock(m);
+    for (const auto& [t, j] : fb)
+      if (j.job_id() == id && j.state() != contimo_msgs::JOB_RUNNING) {
+        t_end = t;
+        end_state = j.state();
+      }
+  }
+  c.on_feedback({});
+  ASSERT_TRUE(t_end);
+  EXPECT_EQ(end_state, contimo_msgs::JOB_CANCELLED);
+  const double cancel_ms = std::chrono::duration<double, std::milli>(*t_end - t_cancel).count();
+  std::printf("over DDS: cancel sent -> final feedback 'cancelled' in %.1f ms\n", cancel_ms);
+  EXPECT_LT(cancel_ms, 100.0);
+  Clock::time_point last = t_start;
+  int running = 0;
+  for (const auto& [t, j] : fb) {
+    if (j.job_id() != id || t > t_cancel) continue;
+    ++running;
+    EXPECT_LT(std::chrono::duration<double>(t - last).count(), 1.0);
+    last = t;
+  }
+  EXPECT_GE(running, 3);
+  auto st = c.status(Ms(3000));
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_EQ(st[0].ipopt_workers(), 0);
+}
+
+std::string run(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    pclose(p);
+  }
+  return out;
+}
+
+// Times differ between runs; everything else must match.
+nlohmann::json without_times(nlohmann::json j) {
+  if (j.is_object()) {
+    for (const char* k : {"solve_time_us", "elapsed_s"}) j.erase(k);
+    for (auto& [k, v] : j.items()) v = without_times(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) v = without_times(v);
+  }
+  return j;
+}
+
+TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain, {"--ipopt-workers", "1"}));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  const std::string cli = std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) + " --timeout 10 ";
+  for (const std::string args : {"ik --robot cdr --position 0.4,0,-0.175 --constrained always --json",
+                                 "ik --robot planar --pose 0.2,0,0 --constrained fallback --json",
+                                 "workspace --robot planar --resolution 0.004 --json 2>/dev/null"}) {
+    const std::string remote = run(cli + args), local = run(cli + "--local " + args);
+    ASSERT_FALSE(remote.empty()) << args;
+    const auto r = nlohmann::json::parse(remote, nullptr, false), l = nlohmann::json::parse(local, nullptr, false);
+    ASSERT_FALSE(r.is_discarded()) << remote;
+    EXPECT_EQ(without_times(r), without_times(l)) << args << "\nremote: " << remote << "\nlocal:  " << local;
+  }
+}
+
+}  // namespace
