@@ -52,6 +52,7 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
     std::mutex mutex;
     std::condition_variable cv;
     std::map<uint64_t, contimo_msgs::JobReply> latest;
+    uint64_t received = 0;  // feedback samples seen: progress is reported once per new one
   };
   auto seen = std::make_shared<Seen>();
   client.on_feedback([seen](const contimo_msgs::Reply& r) {
@@ -59,6 +60,7 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
     {
       std::lock_guard<std::mutex> lock(seen->mutex);
       seen->latest[r.job()[0].job_id()] = r.job()[0];
+      ++seen->received;
     }
     seen->cv.notify_all();
   });
@@ -76,6 +78,7 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
   out.job_id = job->job_id();
   out.state = job->state();
   bool cancel_sent = false;
+  uint64_t reported = 0;
   auto last_poll = std::chrono::steady_clock::now();
   for (;;) {
     std::optional<contimo_msgs::JobReply> fb;
@@ -83,7 +86,8 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
       std::unique_lock<std::mutex> lock(seen->mutex);
       seen->cv.wait_for(lock, std::chrono::milliseconds(20));
       auto it = seen->latest.find(out.job_id);
-      if (it != seen->latest.end()) fb = it->second;
+      if (it != seen->latest.end() && seen->received != reported) fb = it->second;
+      reported = seen->received;
     }
     if (fb) {
       out.state = fb->state();
