@@ -33,6 +33,10 @@ run ik --robot cdr --position 0.075,0,-0.175
 run fk --robot cdr --actuation 0.3452424983441996,0.32161708600025807,0.32161708600025807
 run ik --robot planar --pose 0.05,0,0.17453292519943295 --json
 run fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939
+# Beyond the CDR's reach: the nearest feasible pose from the daemon's Ipopt worker processes (exit 1: not ok).
+run ik --robot cdr --position 0.4,0,-0.175 --constrained always || true
+# A workspace job with progress on stderr (contimo-ipopt-worker is found beside contimod or in the build tree).
+run workspace --robot planar --resolution 0.004
 run status
 
 kill -TERM "$daemon"
