@@ -132,8 +132,10 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
     submit_constrained(std::move(request), route, received, received + budget);  // engine_constrained.cpp
     return;
   }
+  bool quitting = false;
   {
     std::unique_lock<std::mutex> lock(mutex_);
+    quitting = quit_;
     if (queue_.size() < config_.queue_capacity && !quit_) {
       queue_.push_back(Job{std::move(request), route, received, received + budget});
       lock.unlock();
@@ -141,8 +143,12 @@ void Engine::submit(contimo_msgs::Request&& request, const Route& route, Clock::
       return;
     }
   }
-  reply_now(request, route, received, wire::Code::overloaded,
-            "the request queue is full (" + std::to_string(config_.queue_capacity) + "); retry later");
+  // stop() may have begun since the check above: that is shutting_down, not a full queue.
+  if (quitting)
+    reply_now(request, route, received, wire::Code::shutting_down, "the service is shutting down");
+  else
+    reply_now(request, route, received, wire::Code::overloaded,
+              "the request queue is full (" + std::to_string(config_.queue_capacity) + "); retry later");
 }
 
 void Engine::worker_loop(std::size_t index) {

@@ -104,8 +104,10 @@ void Engine::submit_constrained(contimo_msgs::Request&& request, const Route& ro
     return;
   }
   ConstrainedLane& lane = *constrained_;
+  bool quitting = false;
   {
     std::unique_lock<std::mutex> lock(lane.mutex);
+    quitting = lane.quit;
     if (lane.queue.size() < lane.capacity && !lane.quit) {
       lane.queue.push_back(Job{std::move(request), route, received, deadline});
       lock.unlock();
@@ -113,8 +115,11 @@ void Engine::submit_constrained(contimo_msgs::Request&& request, const Route& ro
       return;
     }
   }
-  reply_now(request, route, received, wire::Code::overloaded,
-            "the constrained-IK queue is full (" + std::to_string(lane.capacity) + "); retry later");
+  if (quitting)
+    reply_now(request, route, received, wire::Code::shutting_down, "the service is shutting down");
+  else
+    reply_now(request, route, received, wire::Code::overloaded,
+              "the constrained-IK queue is full (" + std::to_string(lane.capacity) + "); retry later");
 }
 
 void Engine::constrained_loop(std::size_t index) {
