@@ -244,6 +244,7 @@ void Engine::stop() {
     stopping_.store(true);
   }
   cv_.notify_all();
+  stop_constrained_lane(false);  // both lanes drain at once, each within the drain budget
   for (auto& t : workers_)
     if (t.joinable()) t.join();
   // Requests queued without workers ever started (start() not called) are answered too.
@@ -254,7 +255,7 @@ void Engine::stop() {
   }
   for (Job& job : rest)
     reply_now(job.request, job.route, job.received, wire::Code::shutting_down, "the service is shutting down");
-  stop_constrained_lane();
+  stop_constrained_lane(true);
   jobs_->stop();  // running jobs are cancelled and send their final feedback
 }
 

@@ -69,17 +69,18 @@ void Engine::start_constrained_lane() {
     constrained_->threads.emplace_back([this, i] { constrained_loop(i); });
 }
 
-void Engine::stop_constrained_lane() {
+void Engine::stop_constrained_lane(bool join) {
   if (!constrained_) return;
   ConstrainedLane& lane = *constrained_;
   {
     std::lock_guard<std::mutex> lock(lane.mutex);
     if (!lane.quit) {
       lane.quit = true;
-      lane.stop_time = Clock::now();
+      lane.stop_time = Clock::now();  // the drain budget runs from here, alongside the solver workers' one
     }
   }
   lane.cv.notify_all();
+  if (!join) return;
   for (auto& t : lane.threads)
     if (t.joinable()) t.join();
   std::deque<Job> rest;

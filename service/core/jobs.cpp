@@ -243,6 +243,7 @@ void JobManager::stop() {
       j->cancel.store(true);
       all.push_back(j);
     }
+    jobs_.clear();  // taken out of the map, so a concurrent expire() cannot join the same threads
   }
   for (auto& j : all)
     if (j->thread.joinable()) j->thread.join();

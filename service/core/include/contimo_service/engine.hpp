@@ -103,7 +103,7 @@ class Engine {
   };
   void make_constrained_lane(const std::string& robot_dir);
   void start_constrained_lane();
-  void stop_constrained_lane();
+  void stop_constrained_lane(bool join);  //!< join = false: stop admitting only
   void submit_constrained(contimo_msgs::Request&& request, const Route& route, Clock::time_point received,
                           Clock::time_point deadline);
   void constrained_loop(std::size_t index);
