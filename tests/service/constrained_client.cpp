@@ -2,6 +2,7 @@
 // beyond the workspace, both policies) and checks each reply against ConstrainedIk in this process (one solve at
 // a time, so Ipopt runs in one thread here). Exit 0 only if every reply is on time and the same.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int wrong = 0;
+  std::vector<double> rtt;  // round trips of the requests that used Ipopt [us]
   for (int i = 0; i < count; ++i) {
     const bool cdr = i % 2 == 0;
     ConstrainedIkRequest q;
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     const client::Result r = c.constrained_ik(robot, q, call);
     const ConstrainedIkResult want = ConstrainedIk(*reg.find(robot)).solve(q);
     const ConstrainedIkResult got = client::constrained_of(r);
+    if (got.used_ipopt) rtt.push_back(r.round_trip_us);
     const bool service_ok = static_cast<int>(r.code) < 100;
     const bool same = service_ok && got.solution.status == want.solution.status &&
                       (got.solution.pose - want.solution.pose).norm() < 1e-12 &&
@@ -56,6 +59,8 @@ int main(int argc, char** argv) {
                    to_string(want.solution.status), want.distance);
     }
   }
-  std::printf("constrained_client: %d of %d replies differ\n", wrong, count);
+  std::sort(rtt.begin(), rtt.end());
+  std::printf("constrained_client: %d of %d replies differ; Ipopt round trips p50 %.0f us, max %.0f us (%zu)\n",
+              wrong, count, rtt.empty() ? 0.0 : rtt[rtt.size() / 2], rtt.empty() ? 0.0 : rtt.back(), rtt.size());
   return wrong == 0 ? 0 : 1;
 }
