@@ -43,6 +43,7 @@ class Process {
     }
   }
   bool running() { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
+  void signal(int s) { kill(pid_, s); }
   int wait(Ms timeout) {
     const auto end = Clock::now() + timeout;
     for (;;) {
@@ -249,6 +250,35 @@ TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
     ASSERT_FALSE(r.is_discarded()) << remote;
     EXPECT_EQ(without_times(r), without_times(l)) << args << "\nremote: " << remote << "\nlocal:  " << local;
   }
+}
+
+// Ctrl-C on `contimo workspace` (daemon mode) cancels the daemon's job and exits 130.
+TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
+  const int domain = test_domain();
+  Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
+  client::Client c(on(domain));
+  ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  Process cli({"/bin/sh", "-c",
+               "exec " + std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) +
+                   " workspace --robot cdr --resolution 0.005 >/dev/null 2>&1"});
+  auto jobs_running = [&] {
+    auto st = c.status(Ms(1500));
+    return st.empty() ? -1 : st[0].jobs_running();
+  };
+  const auto end = Clock::now() + Ms(8000);
+  while (jobs_running() != 1 && Clock::now() < end) std::this_thread::sleep_for(Ms(100));
+  ASSERT_EQ(jobs_running(), 1) << "the CLI's job never showed on the status topic";
+  cli.signal(SIGINT);
+  EXPECT_EQ(cli.wait(Ms(3000)), 130);
+  const auto end2 = Clock::now() + Ms(3000);
+  while (jobs_running() != 0 && Clock::now() < end2) std::this_thread::sleep_for(Ms(100));
+  EXPECT_EQ(jobs_running(), 0);
+  auto st = c.status(Ms(1500));
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_EQ(st[0].jobs_kept(), 1);
+  bool cancel_counted = false;
+  for (const auto& k : st[0].counts()) cancel_counted = cancel_counted || (k.op() == "job_cancel" && k.count() == 1);
+  EXPECT_TRUE(cancel_counted);
 }
 
 }  // namespace
