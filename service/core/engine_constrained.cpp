@@ -151,7 +151,11 @@ void Engine::constrained_loop(std::size_t index) {
     } else {
       reply.model(static_cast<int32_t>(job.request.model()));
       solve_constrained(*model, job.request, job.deadline, reply);
-      finish(job.request, job.route, job.received, reply);
+      if (Clock::now() > job.deadline && reply.status() != static_cast<int32_t>(wire::Code::deadline_exceeded))
+        reply_now(job.request, job.route, job.received, wire::Code::deadline_exceeded,
+                  "the deadline passed during the solve");  // never a late success, as on the solver workers
+      else
+        finish(job.request, job.route, job.received, reply);
     }
     in_flight_.fetch_sub(1, std::memory_order_relaxed);
   }

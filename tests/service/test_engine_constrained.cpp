@@ -233,6 +233,27 @@ TEST(EngineConstrained, AHungConstrainedSolveDoesNotStarvePingOrIk) {
   e.stop();  // waits for the hang's deadline at most
 }
 
+// The constrained queue is bounded on its own: beyond it, overloaded at once; a queued request whose deadline
+// passes behind a hung worker gets deadline_exceeded, never a late answer.
+TEST(EngineConstrained, TheConstrainedQueueIsBoundedAndDeadlinesHold) {
+  RecordingSink sink;
+  EngineConfig c = config(1, true);
+  c.constrained_queue_capacity = 1;
+  Engine e(c, sink);
+  e.start();
+  e.submit(constrained(1, "cdr", cdr_outside, contimo_msgs::IK_CONSTRAINED_ALWAYS, "hang", 600), Route());
+  std::this_thread::sleep_for(Ms(50));  // taken by the lane thread: the queue is empty again
+  e.submit(constrained(2, "cdr", cdr_outside, contimo_msgs::IK_CONSTRAINED_ALWAYS, "", 300), Route());
+  e.submit(constrained(3, "cdr", cdr_outside, contimo_msgs::IK_CONSTRAINED_ALWAYS), Route());
+  auto over = sink.reply_to(3, Ms(200));
+  ASSERT_TRUE(over);
+  EXPECT_EQ(code(over->reply), Code::overloaded) << over->reply.message();
+  auto hung = sink.reply_to(1), queued = sink.reply_to(2);
+  ASSERT_TRUE(hung && queued);
+  EXPECT_EQ(code(hung->reply), Code::deadline_exceeded);
+  EXPECT_EQ(code(queued->reply), Code::deadline_exceeded) << queued->reply.message();
+}
+
 // ---- jobs ----
 
 contimo_msgs::Request job_start(uint64_t id, const std::string& robot, double resolution) {
