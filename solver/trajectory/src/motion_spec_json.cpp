@@ -83,7 +83,56 @@ void append_segment(const json& item, const std::string& path, std::vector<Segme
   if (dwell != 0.0 && out.size() > before) out.back().dwell_after += dwell;
 }
 
+json vec_json(const Vec3& v, const char* what) {
+  if (!v.allFinite()) throw std::invalid_argument(std::string(what) + ": a NaN or infinite value cannot be written as JSON");
+  return json::array({v.x(), v.y(), v.z()});
+}
+double finite_or_throw(double x, const char* what) {
+  if (!std::isfinite(x)) throw std::invalid_argument(std::string(what) + ": a NaN or infinite value cannot be written as JSON");
+  return x;
+}
+
 }  // namespace
+
+// Segments are written in the primitive kinds the struct holds (line, arc, actuator): composite shapes were
+// expanded when parsed, and an arc's end points follow from its centre, radius and angles exactly as parsed.
+std::string motion_spec_to_json(const MotionSpec& spec) {
+  json j;
+  j["linking"] = spec.linking == Linking::continuous ? "continuous" : "rest_to_rest";
+  j["v_max"] = finite_or_throw(spec.v_max, "v_max");
+  j["a_max"] = finite_or_throw(spec.a_max, "a_max");
+  if (spec.d_max) j["d_max"] = finite_or_throw(*spec.d_max, "d_max");
+  j["cycle_time"] = finite_or_throw(spec.cycle_time, "cycle_time");
+  if (spec.actuator_velocity_limit) j["actuator_velocity_limit"] = vec_json(*spec.actuator_velocity_limit, "actuator_velocity_limit");
+  if (spec.rotation_radius) j["rotation_radius"] = finite_or_throw(*spec.rotation_radius, "rotation_radius");
+  if (spec.seed) j["seed"] = vec_json(*spec.seed, "seed");
+  j["max_samples"] = spec.max_samples;
+  json segs = json::array();
+  for (const Segment& s : spec.segments) {
+    json item;
+    switch (s.kind) {
+      case Segment::Kind::line:
+        item["line"] = {{"from", vec_json(s.start, "segment")}, {"to", vec_json(s.end, "segment")}};
+        break;
+      case Segment::Kind::actuator:
+        item["actuator"] = {{"from", vec_json(s.start, "segment")}, {"to", vec_json(s.end, "segment")}};
+        break;
+      case Segment::Kind::arc:
+        if (!s.centre.allFinite()) throw std::invalid_argument("segment: a NaN or infinite value cannot be written as JSON");
+        item["arc"] = {{"centre", json::array({s.centre.x(), s.centre.y()})},
+                       {"radius", finite_or_throw(s.radius, "segment")},
+                       {"start_angle", finite_or_throw(s.start_angle, "segment")},
+                       {"sweep", finite_or_throw(s.sweep, "segment")},
+                       {"from", finite_or_throw(s.start.z(), "segment")},
+                       {"to", finite_or_throw(s.end.z(), "segment")}};
+        break;
+    }
+    if (s.dwell_after != 0.0) item["dwell"] = finite_or_throw(s.dwell_after, "segment dwell");
+    segs.push_back(std::move(item));
+  }
+  j["segments"] = std::move(segs);
+  return j.dump();
+}
 
 MotionSpec parse_motion_spec(const std::string& text) {
   json j;
@@ -108,6 +157,11 @@ MotionSpec parse_motion_spec(const std::string& text) {
   if (j.contains("actuator_velocity_limit")) spec.actuator_velocity_limit = vec<3>(j, "actuator_velocity_limit", root);
   if (j.contains("rotation_radius")) spec.rotation_radius = number(j, "rotation_radius", root);
   if (j.contains("seed")) spec.seed = vec<3>(j, "seed", root);
+  if (j.contains("max_samples")) {
+    const json& m = j["max_samples"];
+    if (!m.is_number_unsigned() || m.get<std::size_t>() == 0) fail("spec.max_samples", "expected a positive integer");
+    spec.max_samples = m.get<std::size_t>();
+  }
   const json& segs = get(j, "segments", root);
   if (!segs.is_array() || segs.empty()) fail("spec.segments", "expected a non-empty array");
   for (std::size_t i = 0; i < segs.size(); ++i) append_segment(segs[i], "spec.segments[" + std::to_string(i) + "]", spec.segments);

@@ -123,5 +123,9 @@ Trajectory plan_trajectory(const RobotModel& robot, const MotionSpec& spec);
 
 //! Parses a motion spec (JSON, documented in the README). Throws std::invalid_argument naming the key.
 MotionSpec parse_motion_spec(const std::string& json_text);
+//! The spec as JSON that parse_motion_spec reads back to an equal spec (segments as line, arc or actuator;
+//! doubles exactly). Sends a spec built in code over the wire. Throws std::invalid_argument on NaN or infinities,
+//! which JSON cannot hold.
+std::string motion_spec_to_json(const MotionSpec& spec);
 
 }  // namespace contimo
