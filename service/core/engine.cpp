@@ -187,6 +187,9 @@ void Engine::solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply&
     case contimo_msgs::OP_FK:
       solve_kinematics(*model, r, reply);
       return;
+    case contimo_msgs::OP_PLAN:
+      solve_plan(*model, r, reply);  // engine_plan.cpp
+      return;
     default:
       reply.status(static_cast<int32_t>(wire::Code::invalid_request));
       reply.message(std::string(wire::to_string(r.op())) + ": this daemon does not serve it");

@@ -35,6 +35,8 @@ struct EngineConfig {
   std::chrono::milliseconds warm_cache_idle{std::chrono::minutes(5)};
   std::chrono::milliseconds drain_budget{std::chrono::milliseconds(500)};  //!< at shutdown; then shutting_down
   std::chrono::microseconds test_solve_delay{0};  //!< tests only: extra time per solve (to fill the queue)
+  //! plan: samples per reply at most (a client's reply writer keeps up to 512 replies; 5000 samples ~ 0.7 MB)
+  std::size_t max_plan_samples = 5000;
 };
 
 //! Sends a finished reply. Called from intake and worker threads concurrently: must be thread-safe.
@@ -83,6 +85,8 @@ class Engine {
   void solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply);
   //! ik/fk with the constant-curvature model and the client's warm start.
   void solve_kinematics(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
+  //! plan: parses the motion spec, plans with the worker's model, fills Reply.plan (engine_plan.cpp).
+  void solve_plan(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
   void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
                  wire::Code code, std::string message);
   void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
