@@ -23,9 +23,9 @@ class Backend {
   virtual Timed fk(const std::string& robot, const FkRequest& request) = 0;
   //! The robot's description; throws std::runtime_error if unknown.
   virtual RobotDescription describe(const std::string& robot) = 0;
-  //! A checked trajectory; throws std::runtime_error where the backend cannot plan.
+  //! A checked trajectory; throws std::runtime_error for an unknown robot or a service failure (timeout, ...).
   virtual Trajectory plan(const std::string& /*robot*/, const MotionSpec& /*spec*/) {
-    throw std::runtime_error("the daemon does not serve 'plan' yet; run with --local");
+    throw std::runtime_error("this backend does not plan trajectories");
   }
 };
 

@@ -36,6 +36,25 @@ class DdsBackend final : public Backend {
     return client::description_of(r);
   }
 
+  //! The spec travels as JSON (exactly: the daemon plans the same spec --local would); same output as --local.
+  Trajectory plan(const std::string& robot, const MotionSpec& spec) override {
+    std::string text;
+    try {
+      text = motion_spec_to_json(spec);
+    } catch (const std::invalid_argument& e) {  // NaN or infinity in a limit: refused as the planner would
+      Trajectory t;
+      t.status = Status::invalid_request;
+      t.failure = CheckKind::invalid_spec;
+      t.message = e.what();
+      return t;
+    }
+    client::Result r = client_.plan(robot, text, call_);
+    if (r.code == Code::invalid_request && r.message.find(": unknown robot '") != std::string::npos)
+      throw std::runtime_error(strip(r.message, "plan"));
+    if (static_cast<int>(r.code) >= 100) throw failure(r);
+    return client::trajectory_of(r);
+  }
+
  private:
   //! Service statuses and unknown robots become errors, as the local backend throws them.
   static Timed timed(const char* op, client::Result r) {

@@ -13,6 +13,7 @@
 
 #include "contimo.h"
 #include "contimo/robot_description.hpp"
+#include "contimo/trajectory.hpp"
 #include "contimo/types.hpp"
 #include "contimo_wire/wire.hpp"
 
@@ -82,6 +83,10 @@ class Client {
   Result fk(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
   Result ping(const CallOptions& o = {});
   Result describe(const std::string& robot, const CallOptions& o = {});
+  //! plan: a checked trajectory for the motion spec (JSON text, README "Trajectories"); decode with
+  //! trajectory_of(). client_plan.cpp.
+  std::future<Result> plan_async(const std::string& robot, const std::string& motion_spec_json, const CallOptions& o = {});
+  Result plan(const std::string& robot, const std::string& motion_spec_json, const CallOptions& o = {});
 
   //! Called (on the DDS reader thread, keep it short) for every job feedback reply (op OP_JOB_FEEDBACK) of
   //! this client; replaces the previous handler; an empty function removes it. The handler must not call
@@ -101,5 +106,9 @@ class Client {
 
 //! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
 RobotDescription description_of(const Result& r);
+//! The trajectory a plan reply carries (status, message, failure, samples). A call that got no plan section
+//! (a service status such as timeout, or a request refused before planning) gives an empty trajectory with
+//! the message; its status is the call's code when that is a solver status, else invalid_request.
+Trajectory trajectory_of(const Result& r);
 
 }  // namespace contimo::client
