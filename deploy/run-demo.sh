@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # The README's run command: start contimod on a private DDS domain (loopback profile), ask it a few
-# questions with `contimo`, then stop it with SIGTERM and check that it exits 0.
+# questions with `contimo` (ik, fk, a planned trajectory), run the pick-and-place scheduler against it, then
+# stop it with SIGTERM and check that it exits 0.
 # Usage: deploy/run-demo.sh [BUILD_DIR]   (default ./build)
 set -euo pipefail
 build=${1:-./build}
 here=$(cd "$(dirname "$0")" && pwd)
 contimod=$build/service/contimod
 contimo=$build/clients/contimo/contimo
-for exe in "$contimod" "$contimo"; do
+pnp=$build/clients/pick_and_place/contimo-pick-and-place
+jobs=$here/../clients/pick_and_place/jobs.example.json
+for exe in "$contimod" "$contimo" "$pnp"; do
   [[ -x $exe ]] || { echo "run-demo: $exe not found (build with CONTIMO_BUILD_SERVICE=ON first)" >&2; exit 2; }
 done
 domain=${CONTIMO_DEMO_DOMAIN:-$(( 100 + $$ % 100 ))}
@@ -33,6 +36,11 @@ run ik --robot cdr --position 0.075,0,-0.175
 run fk --robot cdr --actuation 0.3452424983441996,0.32161708600025807,0.32161708600025807
 run ik --robot planar --pose 0.05,0,0.17453292519943295 --json
 run fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939
+run plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4
+# The scheduler plans every job through the daemon (4 in flight); one example job is out of reach, refused.
+echo "\$ contimo-pick-and-place --jobs clients/pick_and_place/jobs.example.json"
+"$pnp" --domain "$domain" --timeout 5 --jobs "$jobs"
+echo
 run status
 
 kill -TERM "$daemon"

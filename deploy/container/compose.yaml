@@ -1,4 +1,4 @@
-# contimo on one host: the daemon, a status watcher and (pending) the pick-and-place scheduler example.
+# contimo on one host: the daemon, a status watcher and the pick-and-place scheduler example.
 #   docker compose -f deploy/container/compose.yaml up -d        (or podman-compose)
 # Networking: every service uses the host network (DDS discovery is UDP and the default profile is
 # loopback-only) and the host IPC namespace (Fast DDS shared memory between containers lives in /dev/shm;
@@ -40,14 +40,14 @@ services:
     depends_on:
       contimod: { condition: service_healthy }
 
-  # PENDING: contimo-pick-and-place (clients/pick_and_place/) is in the image since it was committed, but it
-  # plans in-process only (--local): the daemon's `plan` operation is not wired yet, so it does not talk to
-  # contimod. It runs once over the mounted job list and exits. It sits behind the compose profile `examples`
-  # (`docker compose --profile examples up`); drop --local when it asks the daemon.
+  # contimo-pick-and-place (clients/pick_and_place/) asks contimod to plan every job (several in flight) and
+  # prints the schedule once, then exits: a one-shot example behind the compose profile `examples`
+  # (`docker compose --profile examples up`). The entrypoint adds --domain only for contimod, hence the shell
+  # ($$ is compose's escape: the container's own CONTIMO_DOMAIN is meant).
   pick-and-place:
     <<: *contimo
     profiles: ["examples"]
-    command: ["contimo-pick-and-place", "--local", "--jobs", "/etc/contimo/jobs.json"]
+    command: ["bash", "-c", "exec contimo-pick-and-place --domain \"$${CONTIMO_DOMAIN}\" --timeout 10 --jobs /etc/contimo/jobs.json"]
     volumes:
       - ../../clients/pick_and_place/jobs.example.json:/etc/contimo/jobs.json:ro
     restart: "no"

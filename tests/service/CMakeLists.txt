@@ -27,3 +27,22 @@ contimo_target_options(test_service_e2e)
 # (DISCOVERY_TIMEOUT is an option of gtest_discover_tests: after PROPERTIES it swallowed ENVIRONMENT.)
 gtest_discover_tests(test_service_e2e DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# plan: the engine with a recording sink, and Trajectory <-> Reply.plan.
+add_executable(test_service_plan test_plan.cpp)
+target_link_libraries(test_service_plan PRIVATE contimo_service_core GTest::gmock GTest::gtest_main)
+contimo_target_options(test_service_plan)
+gtest_discover_tests(test_service_plan DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# plan end to end: contimod, `contimo plan` and the pick-and-place scheduler as processes over loopback DDS.
+add_executable(test_service_plan_e2e test_plan_e2e.cpp)
+target_link_libraries(test_service_plan_e2e PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
+target_compile_definitions(test_service_plan_e2e PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                           CHECK_CLIENT_PATH="$<TARGET_FILE:contimo_check_client>"
+                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>" PNP_PATH="$<TARGET_FILE:contimo-pick-and-place>"
+                           PNP_JOBS="${PROJECT_SOURCE_DIR}/clients/pick_and_place/jobs.example.json")
+add_dependencies(test_service_plan_e2e contimod contimo_check_client contimo contimo-pick-and-place)
+contimo_target_options(test_service_plan_e2e)
+gtest_discover_tests(test_service_plan_e2e DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")

@@ -1,0 +1,222 @@
+// plan end to end: a real contimod, `contimo plan` and `contimo-pick-and-place` processes over loopback DDS,
+// compared with their --local runs; the largest reply the daemon allows, and one sample more.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "contimo/robot_registry.hpp"
+#include "contimo_client/client.hpp"
+#include "contimo_wire/plan_wire.hpp"
+
+extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }  // see test_e2e.cpp
+
+namespace {
+
+using namespace contimo;
+using client::Code;
+using Clock = std::chrono::steady_clock;
+
+//! The daemon as a child process, killed at the end of the test if still running.
+class Daemon {
+ public:
+  explicit Daemon(int domain) {
+    setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);
+    const std::string d = std::to_string(domain);
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl(CONTIMOD_PATH, CONTIMOD_PATH, "--domain", d.c_str(), "--log-level", "warn", "--stats-s", "0",
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Daemon() {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  bool alive() const { return waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+int test_domain() { return 160 + static_cast<int>(getpid() % 60); }  // 160..219: clear of test_e2e's 10..159
+
+struct Run {
+  int status = -1;
+  std::string out;
+};
+
+//! Runs a shell command line, its stdout captured (stderr goes to the test log).
+Run run(const std::string& command) {
+  Run r;
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return r;
+  char buf[65536];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string cli(int domain) { return std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) + " --timeout 20"; }
+std::string pnp(int domain) {
+  return std::string(PNP_PATH) + " --jobs " + PNP_JOBS + " --domain " + std::to_string(domain) + " --timeout 20";
+}
+
+//! The schedule JSON without its wall-clock field (how long each answer took differs between runs).
+nlohmann::json without_timing(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  for (auto& job : j["jobs"]) job.erase("planning_ms");
+  return j;
+}
+
+void wait_for(int domain) {
+  client::Client probe(client::ClientOptions{domain, "", ""});
+  ASSERT_TRUE(probe.wait_for_service(client::Millis(15000)));
+}
+
+TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  wait_for(domain);
+  const std::string svg_dds = "plan_e2e_dds.svg", svg_local = "plan_e2e_local.svg";
+  const std::vector<std::string> commands = {
+      "plan --robot planar --circle 0,0,0.05 --v-max 0.05 --a-max 0.25 --json",
+      "plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4 --json",
+      "plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4 --csv",
+      "plan --robot planar --line 0,0,-0.5:-0.09,0,-0.5 --json",  // refused: singular
+      "plan --robot planar --line 0,0,-0.5:-0.09,0,-0.5",
+      "plan --robot cdr --line 0,0,-0.2:0,0,-0.6 --v-max 0.4 --a-max 4 --json",  // refused: out of the workspace
+      "plan --robot cdr --line 0,0,-0.2:0.01,0,-0.2 --v-max -1 --json",          // refused: invalid spec
+  };
+  for (const std::string& c : commands) {
+    const Run local = run(std::string(CONTIMO_CLI_PATH) + " --local " + c);
+    const Run dds = run(cli(domain) + " " + c);
+    EXPECT_EQ(dds.status, local.status) << c;
+    EXPECT_EQ(dds.out, local.out) << c;
+    EXPECT_FALSE(local.out.empty()) << c;
+  }
+  const std::string plot = " plan --robot planar --circle 0,0,0.05 --v-max 0.05 --a-max 0.25 --plot ";
+  ASSERT_EQ(run(std::string(CONTIMO_CLI_PATH) + " --local" + plot + svg_local).status, 0);
+  ASSERT_EQ(run(cli(domain) + plot + svg_dds).status, 0);
+  std::ifstream a(svg_local), b(svg_dds);
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_GT(sa.str().size(), 1000u);
+  EXPECT_EQ(sa.str(), sb.str());
+  // An unknown robot is the same error as --local gives (exit 3).
+  const Run unknown = run(cli(domain) + " plan --robot scara --line 0,0,0:0,0,0.01 2>&1");
+  EXPECT_EQ(unknown.status, 3);
+  EXPECT_THAT(unknown.out, ::testing::HasSubstr("unknown robot 'scara'"));
+  EXPECT_TRUE(daemon.alive());
+}
+
+TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  wait_for(domain);
+  const Run local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
+  const Run dds = run(pnp(domain) + " --json");
+  ASSERT_EQ(local.status, 0) << local.out;
+  ASSERT_EQ(dds.status, 0) << dds.out;
+  const nlohmann::json want = without_timing(local.out), got = without_timing(dds.out);
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(got["refused"], 1);  // the example's deliberately unreachable job
+  EXPECT_GT(got["cycle_time"].get<double>(), 1.0);
+  // The text report says the same, apart from the "answered [ms]" column.
+  const Run text = run(pnp(domain));
+  EXPECT_THAT(text.out, ::testing::HasSubstr("1 refused"));
+  EXPECT_THAT(text.out, ::testing::HasSubstr("refused: unreachable at sample"));
+}
+
+TEST(PlanE2E, TwoSchedulersAndAnIkClientAtOnceAgainstOneDaemon) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  wait_for(domain);
+  const nlohmann::json want = without_timing(run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS).out);
+  // Both schedulers with every job in flight at once, while a checking ik/fk client runs beside them.
+  const std::string check = std::string(CHECK_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --count 300";
+  FILE* checker = popen(check.c_str(), "r");
+  ASSERT_NE(checker, nullptr);
+  std::vector<Run> schedules(2);
+  std::vector<std::thread> threads;
+  for (auto& s : schedules) threads.emplace_back([&s, domain] { s = run(pnp(domain) + " --json --in-flight 6"); });
+  for (auto& t : threads) t.join();
+  const int check_status = pclose(checker);
+  for (const Run& s : schedules) {
+    ASSERT_EQ(s.status, 0) << s.out;
+    EXPECT_EQ(without_timing(s.out), want);
+  }
+  EXPECT_TRUE(WIFEXITED(check_status) && WEXITSTATUS(check_status) == 0);
+  EXPECT_TRUE(daemon.alive());
+}
+
+// A motion of `samples` samples at 20 ms: a zero-length move that dwells (same pose, full-size reply).
+std::string dwell_spec(double dwell_s) {
+  std::ostringstream s;
+  s.precision(17);
+  s << R"({"v_max": 0.1, "a_max": 1, "cycle_time": 0.02, "segments": [{"line": {"from": [0, 0, -0.2], "to": [0, 0, -0.2]}, "dwell": )"
+    << dwell_s << "}]}";
+  return s.str();
+}
+
+TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  client::Client c(client::ClientOptions{domain, "", ""});
+  ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
+  client::CallOptions o;
+  o.timeout = client::Millis(20000);
+  const RobotRegistry reg = RobotRegistry::load_directory(default_robot_dir());
+
+  // 99.97 s of dwell at 20 ms: 5000 samples, the daemon's default cap (about 0.7 MB).
+  const std::string biggest = dwell_spec(99.97);
+  const client::Result big = c.plan("cdr", biggest, o);
+  ASSERT_EQ(big.code, Code::ok) << big.message;
+  const Trajectory got = client::trajectory_of(big);
+  const Trajectory want = plan_trajectory(*reg.find("cdr"), parse_motion_spec(biggest));
+  ASSERT_EQ(got.samples.size(), 5000u);
+  ASSERT_EQ(want.samples.size(), 5000u);
+  EXPECT_EQ(got.samples.back().actuation, want.samples.back().actuation);
+  EXPECT_EQ(got.duration, want.duration);
+  std::printf("plan reply of 5000 samples: %zu bytes, round trip %.1f ms\n", wire::plan_reply_size(5000),
+              big.round_trip_us / 1000.0);
+
+  // One sample more (and the planner's own 200000 default, and a million asked for): refused at once.
+  for (const std::string& spec : {dwell_spec(99.99), dwell_spec(3600.0)}) {
+    const auto t0 = Clock::now();
+    const client::Result r = c.plan("cdr", spec, o);
+    EXPECT_EQ(r.code, Code::invalid_request);
+    EXPECT_THAT(r.message, ::testing::HasSubstr("more than the limit of 5000"));
+    EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+  }
+  // Several large replies in flight at once, then the daemon still serves small requests.
+  std::vector<std::future<client::Result>> many;
+  for (int i = 0; i < 8; ++i) many.push_back(c.plan_async("cdr", biggest, o));
+  for (auto& f : many) {
+    const client::Result r = f.get();
+    ASSERT_EQ(r.code, Code::ok) << r.message;
+    EXPECT_EQ(client::trajectory_of(r).samples.size(), 5000u);
+  }
+  EXPECT_EQ(c.ping(o).code, Code::ok);
+  EXPECT_EQ(c.ik("cdr", IkRequest{Vec3(0.075, 0.0, -0.175), std::nullopt}, o).code, Code::ok);
+  // A 500-sample reply's round trip (the README's figure).
+  const std::string ten_s = dwell_spec(9.99);
+  const client::Result r500 = c.plan("cdr", ten_s, o);
+  ASSERT_EQ(r500.code, Code::ok);
+  std::printf("plan reply of %zu samples: %zu bytes, round trip %.2f ms\n", client::trajectory_of(r500).samples.size(),
+              wire::plan_reply_size(client::trajectory_of(r500).samples.size()), r500.round_trip_us / 1000.0);
+  EXPECT_TRUE(daemon.alive());
+}
+
+}  // namespace
