@@ -49,14 +49,14 @@ class Daemon {
 
 int test_domain() { return 160 + static_cast<int>(getpid() % 60); }  // 160..219: clear of test_e2e's 10..159
 
-struct Run {
+struct Output {
   int status = -1;
   std::string out;
 };
 
 //! Runs a shell command line, its stdout captured (stderr goes to the test log).
-Run run(const std::string& command) {
-  Run r;
+Output run(const std::string& command) {
+  Output r;
   FILE* p = popen(command.c_str(), "r");
   if (!p) return r;
   char buf[65536];
@@ -99,8 +99,8 @@ TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
       "plan --robot cdr --line 0,0,-0.2:0.01,0,-0.2 --v-max -1 --json",          // refused: invalid spec
   };
   for (const std::string& c : commands) {
-    const Run local = run(std::string(CONTIMO_CLI_PATH) + " --local " + c);
-    const Run dds = run(cli(domain) + " " + c);
+    const Output local = run(std::string(CONTIMO_CLI_PATH) + " --local " + c);
+    const Output dds = run(cli(domain) + " " + c);
     EXPECT_EQ(dds.status, local.status) << c;
     EXPECT_EQ(dds.out, local.out) << c;
     EXPECT_FALSE(local.out.empty()) << c;
@@ -115,7 +115,7 @@ TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
   EXPECT_GT(sa.str().size(), 1000u);
   EXPECT_EQ(sa.str(), sb.str());
   // An unknown robot is the same error as --local gives (exit 3).
-  const Run unknown = run(cli(domain) + " plan --robot scara --line 0,0,0:0,0,0.01 2>&1");
+  const Output unknown = run(cli(domain) + " plan --robot scara --line 0,0,0:0,0,0.01 2>&1");
   EXPECT_EQ(unknown.status, 3);
   EXPECT_THAT(unknown.out, ::testing::HasSubstr("unknown robot 'scara'"));
   EXPECT_TRUE(daemon.alive());
@@ -125,8 +125,8 @@ TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
   const int domain = test_domain();
   Daemon daemon(domain);
   wait_for(domain);
-  const Run local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
-  const Run dds = run(pnp(domain) + " --json");
+  const Output local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
+  const Output dds = run(pnp(domain) + " --json");
   ASSERT_EQ(local.status, 0) << local.out;
   ASSERT_EQ(dds.status, 0) << dds.out;
   const nlohmann::json want = without_timing(local.out), got = without_timing(dds.out);
@@ -134,9 +134,9 @@ TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
   EXPECT_EQ(got["refused"], 1);  // the example's deliberately unreachable job
   EXPECT_GT(got["cycle_time"].get<double>(), 1.0);
   // The text report says the same, apart from the "answered [ms]" column.
-  const Run text = run(pnp(domain));
+  const Output text = run(pnp(domain));
   EXPECT_THAT(text.out, ::testing::HasSubstr("1 refused"));
-  EXPECT_THAT(text.out, ::testing::HasSubstr("refused: unreachable at sample"));
+  EXPECT_THAT(text.out, ::testing::HasSubstr("refused: actuation_limit at sample"));
 }
 
 TEST(PlanE2E, TwoSchedulersAndAnIkClientAtOnceAgainstOneDaemon) {
@@ -146,18 +146,18 @@ TEST(PlanE2E, TwoSchedulersAndAnIkClientAtOnceAgainstOneDaemon) {
   const nlohmann::json want = without_timing(run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS).out);
   // Both schedulers with every job in flight at once, while a checking ik/fk client runs beside them.
   const std::string check = std::string(CHECK_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --count 300";
-  FILE* checker = popen(check.c_str(), "r");
-  ASSERT_NE(checker, nullptr);
-  std::vector<Run> schedules(2);
+  Output checked;
+  std::vector<Output> schedules(2);
   std::vector<std::thread> threads;
+  threads.emplace_back([&] { checked = run(check + " 2>&1"); });
   for (auto& s : schedules) threads.emplace_back([&s, domain] { s = run(pnp(domain) + " --json --in-flight 6"); });
   for (auto& t : threads) t.join();
-  const int check_status = pclose(checker);
-  for (const Run& s : schedules) {
+  for (const Output& s : schedules) {
     ASSERT_EQ(s.status, 0) << s.out;
     EXPECT_EQ(without_timing(s.out), want);
   }
-  EXPECT_TRUE(WIFEXITED(check_status) && WEXITSTATUS(check_status) == 0);
+  EXPECT_EQ(checked.status, 0) << checked.out;
+  EXPECT_THAT(checked.out, ::testing::HasSubstr("wrong 0, lost 0, misrouted 0"));
   EXPECT_TRUE(daemon.alive());
 }
 

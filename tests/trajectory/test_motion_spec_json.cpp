@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "../solver/test_support.hpp"
 #include "contimo/trajectory.hpp"
 
@@ -79,13 +81,16 @@ TEST(MotionSpecJson, AParsedFileRoundTripsAndPlansTheSame) {
     "linking": "rest_to_rest", "v_max": 0.4, "a_max": 4, "d_max": 3, "cycle_time": 0.01,
     "segments": [
       {"line": {"from": [0, 0, -0.2], "to": [0.05, 0, -0.2]}, "dwell": 0.1},
-      {"arc": {"centre": [0, 0], "radius": 0.05, "start_angle": 0, "sweep": 1.57, "from": -0.2, "to": -0.21}},
+      {"arc": {"centre": [0, 0], "radius": 0.05, "start_angle": 0, "sweep": 1.5707963267948966, "from": -0.2, "to": -0.21}},
+      {"line": {"from": [0, 0.05, -0.21], "to": [0, 0, -0.22]}},
       {"pick_and_place": {"pick": [0, 0, -0.22], "place": [0.05, 0, -0.22], "lift": 0.03, "dwell_pick": 0.1}}
     ]})");
   const MotionSpec back = parse_motion_spec(motion_spec_to_json(parsed));
   expect_equal(back, parsed, motion_spec_to_json(parsed));
   const auto cdr = test::shipped("cdr");
   const Trajectory a = plan_trajectory(*cdr, parsed), b = plan_trajectory(*cdr, back);
+  ASSERT_EQ(a.status, Status::ok) << a.message;
+  ASSERT_GT(a.samples.size(), 100u);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.message, b.message);
