@@ -41,6 +41,7 @@ run plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 
 echo "\$ contimo-pick-and-place --jobs clients/pick_and_place/jobs.example.json"
 "$pnp" --domain "$domain" --timeout 5 --jobs "$jobs"
 echo
+sleep 1  # the status topic is published every second: let it count the plans
 run status
 
 kill -TERM "$daemon"

@@ -27,13 +27,17 @@ using Clock = std::chrono::steady_clock;
 //! The daemon as a child process, killed at the end of the test if still running.
 class Daemon {
  public:
-  explicit Daemon(int domain) {
+  explicit Daemon(int domain, std::vector<std::string> extra = {}) {
     setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);
-    const std::string d = std::to_string(domain);
+    std::vector<std::string> args = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "warn",
+                                     "--stats-s", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
     pid_ = fork();
     if (pid_ == 0) {
-      execl(CONTIMOD_PATH, CONTIMOD_PATH, "--domain", d.c_str(), "--log-level", "warn", "--stats-s", "0",
-            static_cast<char*>(nullptr));
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
       _exit(127);
     }
   }
@@ -189,8 +193,8 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   ASSERT_EQ(want.samples.size(), 5000u);
   EXPECT_EQ(got.samples.back().actuation, want.samples.back().actuation);
   EXPECT_EQ(got.duration, want.duration);
-  std::printf("plan reply of 5000 samples: %zu bytes, round trip %.1f ms\n", wire::plan_reply_size(5000),
-              big.round_trip_us / 1000.0);
+  std::printf("plan reply of 5000 samples: %zu bytes, round trip %.2f ms (planning in the daemon %.2f ms)\n",
+              wire::plan_reply_size(5000), big.round_trip_us / 1000.0, big.reply->solve_time_us() / 1000.0);
 
   // One sample more (and the planner's own 200000 default, and a million asked for): refused at once.
   for (const std::string& spec : {dwell_spec(99.99), dwell_spec(3600.0)}) {
@@ -214,8 +218,35 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   const std::string ten_s = dwell_spec(9.99);
   const client::Result r500 = c.plan("cdr", ten_s, o);
   ASSERT_EQ(r500.code, Code::ok);
-  std::printf("plan reply of %zu samples: %zu bytes, round trip %.2f ms\n", client::trajectory_of(r500).samples.size(),
-              wire::plan_reply_size(client::trajectory_of(r500).samples.size()), r500.round_trip_us / 1000.0);
+  std::printf("plan reply of %zu samples: %zu bytes, round trip %.2f ms (planning in the daemon %.2f ms)\n",
+              client::trajectory_of(r500).samples.size(), wire::plan_reply_size(client::trajectory_of(r500).samples.size()),
+              r500.round_trip_us / 1000.0, r500.reply->solve_time_us() / 1000.0);
+  EXPECT_TRUE(daemon.alive());
+}
+
+// Over the loopback profile a same-host reply takes shared memory; without it the 0.76 MB reply is cut into
+// UDP fragments (64 KB datagrams) and reassembled: both paths must deliver it whole.
+TEST(PlanE2E, TheLargestReplyCrossesUdpAloneToo) {
+  std::ifstream in(std::string(CONTIMO_PROFILE_DIR) + "/loopback.xml");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  std::string udp = xml.str();
+  const std::string shm = "<transport_id>contimo_shm</transport_id>\n          <transport_id>contimo_udp_loopback</transport_id>";
+  const auto at = udp.find(shm);
+  ASSERT_NE(at, std::string::npos) << "loopback.xml changed: update this test";
+  udp.replace(at, shm.size(), "<transport_id>contimo_udp_loopback</transport_id>");
+  const std::string profile = "plan_e2e_udp_only.xml", spec = "plan_e2e_5000.json";
+  std::ofstream(profile) << udp;
+  std::ofstream(spec) << dwell_spec(99.97);
+  const int domain = test_domain();
+  Daemon daemon(domain, {"--profile", profile});
+  const std::string args = " plan --robot cdr --spec " + spec + " --json";
+  const Output local = run(std::string(CONTIMO_CLI_PATH) + " --local" + args);
+  const Output dds = run(cli(domain) + " --profile " + profile + args);
+  ASSERT_EQ(local.status, 0);
+  EXPECT_EQ(dds.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(local.out)["samples"].size(), 5000u);
+  EXPECT_TRUE(dds.out == local.out) << "the UDP-only reply differs (" << dds.out.size() << " vs " << local.out.size() << " bytes)";
   EXPECT_TRUE(daemon.alive());
 }
 
