@@ -204,6 +204,43 @@ TEST(EnginePlan, TheDaemonCapsSamplesPerReply) {
   EXPECT_THAT(ask(plan_request(3, "cdr", asks_more), cfg).message(), ::testing::HasSubstr("more than the limit of 100"));
 }
 
+// Hostile specs within the 64 KiB bound: each is refused with a reason, fast, and the engine keeps serving.
+TEST(EnginePlan, HostileSpecsAreRefusedQuicklyAndTheEngineKeepsServing) {
+  RecordingSink sink;
+  EngineConfig cfg;
+  cfg.workers = 1;
+  Engine e(cfg, sink);
+  e.start();
+  const std::size_t half = wire::max_motion_spec_length / 2;
+  std::string many_points = R"({"v_max": 0.4, "a_max": 4, "segments": [{"polyline": [)";
+  while (many_points.size() + 40 < wire::max_motion_spec_length) many_points += "[0, 0, -0.2], [0.001, 0, -0.2], ";
+  many_points += "[0, 0, -0.2]]}]}";
+  const std::vector<std::string> specs = {
+      std::string(half, '[') + std::string(half, ']'),  // deep nesting: the parser is not recursive
+      std::string(wire::max_motion_spec_length, '{'),
+      R"({"v_max": 0.4, "a_max": 4, "segments": [{"circle": {"centre": [0, 0], "radius": 0.05, "third": -0.2, "turns": 1e300}}]})",
+      R"({"v_max": 1e-300, "a_max": 4, "segments": [{"line": {"from": [0, 0, -0.2], "to": [0.05, 0, -0.2]}}]})",
+      R"({"v_max": 0.4, "a_max": 4, "segments": [{"line": {"from": [0, 0, -0.2], "to": [0.05, 0, -0.2]}, "dwell": 1e308}]})",
+      many_points,  // thousands of segments
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < specs.size(); ++i) e.submit(plan_request(i + 1, "cdr", specs[i]), Route());
+  e.submit(plan_request(100, "cdr", kPickAndPlace), Route());
+  const auto replies = sink.wait(specs.size() + 1);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
+  ASSERT_EQ(replies.size(), specs.size() + 1);
+  for (const auto& r : replies) {
+    if (r.request_id() == 100) {
+      EXPECT_EQ(code(r), Code::ok) << r.message();
+    } else if (r.request_id() == 6) {  // a long zig-zag: planned or refused, but answered
+      EXPECT_TRUE(code(r) == Code::ok || code(r) == Code::invalid_request) << r.message();
+    } else {
+      EXPECT_EQ(code(r), Code::invalid_request) << r.request_id();
+      EXPECT_FALSE(r.message().empty());
+    }
+  }
+}
+
 TEST(EnginePlan, APlanPastItsDeadlineIsNeverALateSuccess) {
   EngineConfig cfg;
   cfg.test_solve_delay = std::chrono::milliseconds(30);

@@ -1,5 +1,5 @@
 add_executable(contimo_trajectory_tests test_trapezoid.cpp test_planner.cpp test_scheduler.cpp)
-target_sources(contimo_trajectory_tests PRIVATE test_motion_spec_json.cpp)  # motion_spec_to_json round trip
+target_sources(contimo_trajectory_tests PRIVATE test_motion_spec_json.cpp test_planner_bounds.cpp)  # spec JSON round trip, wire-size specs
 target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory contimo_pnp GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_trajectory_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_trajectory_tests)

@@ -111,6 +111,9 @@ Trajectory plan_trajectory(const RobotModel& robot, const MotionSpec& spec) {
     lengths.push_back(segment_length(s, metric));
     cumulative.push_back(cumulative.back() + lengths.back());
   }
+  // A finite spec can still overflow its length (a sweep of 1e300 turns): no profile exists for it.
+  if (!std::isfinite(cumulative.back()))
+    return refuse(CheckKind::invalid_spec, "the path length overflows (a sweep or a coordinate is too large)");
   std::vector<Phase> phases;
   double t = 0.0;
   if (spec.linking == Linking::continuous) {
@@ -127,7 +130,15 @@ Trajectory plan_trajectory(const RobotModel& robot, const MotionSpec& spec) {
     }
   }
   const double duration = t;
-  const auto cycles = static_cast<std::size_t>(std::floor(duration / spec.cycle_time + 1e-9));
+  // Checked before the cast: a spec off the wire can ask for 1e300 s, which no size_t holds (UB to convert).
+  const double whole_cycles = std::floor(duration / spec.cycle_time + 1e-9);
+  if (!std::isfinite(whole_cycles) || whole_cycles >= static_cast<double>(spec.max_samples)) {
+    std::ostringstream m;
+    m << "the motion needs about " << whole_cycles + 1 << " samples, more than the limit of " << spec.max_samples
+      << ": lengthen cycle_time or shorten the path";
+    return refuse(CheckKind::invalid_spec, m.str());
+  }
+  const auto cycles = static_cast<std::size_t>(whole_cycles);
   const std::size_t count = cycles + 1 + (cycles * spec.cycle_time < duration - 1e-12 ? 1 : 0);
   if (count > spec.max_samples)
     return refuse(CheckKind::invalid_spec, "the motion needs " + std::to_string(count) + " samples, more than the limit of " +
