@@ -46,6 +46,14 @@ class Daemon {
     waitpid(pid_, nullptr, 0);
   }
   bool alive() const { return waitpid(pid_, nullptr, WNOHANG) == 0; }
+  //! Resident memory [MB] from /proc (0 if unreadable).
+  double rss_mb() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    return 0.0;
+  }
 
  private:
   pid_t pid_ = -1;
@@ -222,6 +230,28 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
               client::trajectory_of(r500).samples.size(), wire::plan_reply_size(client::trajectory_of(r500).samples.size()),
               r500.round_trip_us / 1000.0, r500.reply->solve_time_us() / 1000.0);
   EXPECT_TRUE(daemon.alive());
+}
+
+// A measurement, not part of the suite (run with --gtest_also_run_disabled_tests): the daemon's memory as one
+// client collects N largest plans one after another (its reply writer keeps up to 512 of them).
+TEST(PlanE2E, DISABLED_DaemonMemoryUnderManyLargestPlans) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  client::Client c(client::ClientOptions{domain, "", ""});
+  ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
+  client::CallOptions o;
+  o.timeout = client::Millis(20000);
+  const std::string biggest = dwell_spec(99.97);
+  const char* env = std::getenv("CONTIMO_PLAN_COUNT");
+  const int n = env ? std::atoi(env) : 600;
+  std::printf("daemon RSS before: %.1f MB\n", daemon.rss_mb());
+  const auto t0 = Clock::now();
+  for (int i = 1; i <= n; ++i) {
+    ASSERT_EQ(c.plan("cdr", biggest, o).code, Code::ok) << i;
+    if (i % 100 == 0) std::printf("after %d plans: daemon RSS %.1f MB\n", i, daemon.rss_mb());
+  }
+  std::printf("%d plans of 5000 samples in %.2f s\n", n, std::chrono::duration<double>(Clock::now() - t0).count());
+  EXPECT_EQ(c.ping(o).code, Code::ok);
 }
 
 // Over the loopback profile a same-host reply takes shared memory; without it the 0.76 MB reply is cut into

@@ -35,7 +35,7 @@ struct EngineConfig {
   std::chrono::milliseconds warm_cache_idle{std::chrono::minutes(5)};
   std::chrono::milliseconds drain_budget{std::chrono::milliseconds(500)};  //!< at shutdown; then shutting_down
   std::chrono::microseconds test_solve_delay{0};  //!< tests only: extra time per solve (to fill the queue)
-  //! plan: samples per reply at most (a client's reply writer keeps up to 512 replies; 5000 samples ~ 0.7 MB)
+  //! plan: samples per request at most (bounded work and reply size: 5000 samples are a 0.76 MB reply)
   std::size_t max_plan_samples = 5000;
 };
 
