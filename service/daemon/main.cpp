@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   app.add_option("--warm-cache", c.engine.warm_cache_capacity, "Warm-start cache entries (client, robot, model)")
       ->capture_default_str();
   app.add_option("--warm-cache-idle-s", idle_s, "Drop a warm-start entry idle this long [s]")->capture_default_str();
+  app.add_option("--max-plan-samples", c.engine.max_plan_samples,
+                 "plan: samples per request at most (a longer motion is refused; 5000 = 0.76 MB reply)")
+      ->capture_default_str()->check(CLI::Range(1, 200000));
   app.add_option("--max-clients", c.max_clients, "Clients served at once (one reply writer each)")
       ->capture_default_str()->check(CLI::Range(1, 100000));
   app.add_option("--instance-id", c.instance_id, "Name on the status topic (default: host-pid)");

@@ -232,6 +232,21 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   EXPECT_TRUE(daemon.alive());
 }
 
+TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
+  const int domain = test_domain();
+  Daemon daemon(domain, {"--max-plan-samples", "80"});
+  wait_for(domain);
+  const std::string pnp_args = " plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4 --json";
+  const Output fits = run(cli(domain) + pnp_args);  // 72 samples
+  EXPECT_EQ(fits.status, 0) << fits.out;
+  const Output over = run(cli(domain) + pnp_args + " --cycle 0.01");  // 143 samples
+  EXPECT_EQ(over.status, 1);
+  const nlohmann::json j = nlohmann::json::parse(over.out);
+  EXPECT_EQ(j["status"], "invalid_request");
+  EXPECT_THAT(j["message"].get<std::string>(), ::testing::HasSubstr("more than the limit of 80"));
+  EXPECT_EQ(run(std::string(CONTIMO_CLI_PATH) + " --local" + pnp_args + " --cycle 0.01").status, 0);  // no cap in process
+}
+
 // A measurement, not part of the suite (run with --gtest_also_run_disabled_tests): the daemon's memory as one
 // client collects N largest plans one after another (its reply writer keeps up to 512 of them).
 TEST(PlanE2E, DISABLED_DaemonMemoryUnderManyLargestPlans) {
