@@ -56,7 +56,7 @@ class Engine {
 
   void start();
   //! Takes one request from the transport. Describe and rejections are answered at once on the calling
-  //! thread; ik/fk/ping are queued (ping is not solved) or answered `overloaded`. Never throws, never blocks
+  //! thread; ik/fk/plan/ping are queued (ping is not solved) or answered `overloaded`. Never throws, never blocks
   //! on a solve.
   void submit(contimo_msgs::Request&& request, const Route& route, Clock::time_point received = Clock::now());
   //! Stops admitting (new requests: shutting_down), drains the queue within the drain budget, answers the
