@@ -15,6 +15,7 @@
 #include "contimo.h"
 #include "contimo/constrained_ik.hpp"
 #include "contimo/robot_description.hpp"
+#include "contimo/trajectory.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo/types.hpp"
 #include "contimo_wire/wire.hpp"
@@ -85,6 +86,10 @@ class Client {
   Result fk(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
   Result ping(const CallOptions& o = {});
   Result describe(const std::string& robot, const CallOptions& o = {});
+  //! plan: a checked trajectory for the motion spec (JSON text, README "Trajectories"); decode with
+  //! trajectory_of(). client_plan.cpp.
+  std::future<Result> plan_async(const std::string& robot, const std::string& motion_spec_json, const CallOptions& o = {});
+  Result plan(const std::string& robot, const std::string& motion_spec_json, const CallOptions& o = {});
 
   //! Constrained IK (client_constrained.cpp): the daemon's Ipopt worker pool. Result.solution as for ik;
   //! constrained_of(result) gives distance, active constraints, ... With CallOptions::warm_start the daemon
@@ -137,5 +142,9 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
 
 //! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
 RobotDescription description_of(const Result& r);
+//! The trajectory a plan reply carries (status, message, failure, samples). A call that got no plan section
+//! (a service status such as timeout, or a request refused before planning) gives an empty trajectory with
+//! the message; its status is the call's code when that is a solver status, else invalid_request.
+Trajectory trajectory_of(const Result& r);
 
 }  // namespace contimo::client

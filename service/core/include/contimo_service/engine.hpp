@@ -42,6 +42,8 @@ struct EngineConfig {
   bool allow_fault_injection = false;             //!< tests only: obey a request's constrained fault
   std::size_t constrained_queue_capacity = 64;    //!< constrained requests waiting, beyond which: overloaded
   JobConfig jobs;                                 //!< long-running jobs (jobs.hpp)
+  //! plan: samples per request at most (bounded work and reply size: 5000 samples are a 0.76 MB reply)
+  std::size_t max_plan_samples = 5000;
 };
 
 //! Sends a finished reply. Called from intake and worker threads concurrently: must be thread-safe.
@@ -61,7 +63,7 @@ class Engine {
 
   void start();
   //! Takes one request from the transport. Describe and rejections are answered at once on the calling
-  //! thread; ik/fk/ping are queued (ping is not solved) or answered `overloaded`. Never throws, never blocks
+  //! thread; ik/fk/plan/ping are queued (ping is not solved) or answered `overloaded`. Never throws, never blocks
   //! on a solve.
   void submit(contimo_msgs::Request&& request, const Route& route, Clock::time_point received = Clock::now());
   //! Stops admitting (new requests: shutting_down), drains the queue within the drain budget, answers the
@@ -109,6 +111,8 @@ class Engine {
   void constrained_loop(std::size_t index);
   void solve_constrained(const RobotModel& model, const contimo_msgs::Request& r, Clock::time_point deadline,
                          contimo_msgs::Reply& reply);
+  //! plan: parses the motion spec, plans with the worker's model, fills Reply.plan (engine_plan.cpp).
+  void solve_plan(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
   void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
                  wire::Code code, std::string message);
   void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
