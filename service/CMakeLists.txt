@@ -1,13 +1,17 @@
 # contimo_wire: the one seam between IDL and solver types (daemon and clients).
-add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp)
+# The service needs the kinetostatic feature (model selection per request): it cannot be skipped here.
+if(NOT TARGET contimo::kinetostatic)
+  message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the kinetostatic feature (drop it from CONTIMO_SKIP_FEATURES)")
+endif()
+add_library(contimo_wire STATIC wire/wire.cpp wire/kinetostatic_wire.cpp wire/qos.cpp wire/profile.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
-target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver fastrtps)
+target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::kinetostatic fastrtps)
 target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
 contimo_target_options(contimo_wire)
 
 # contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
-add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp)
+add_library(contimo_service_core STATIC core/engine.cpp core/engine_kinetostatic.cpp core/metrics.cpp core/warm_cache.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(contimo_service_core PUBLIC contimo::wire PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_service_core)

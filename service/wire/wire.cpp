@@ -1,5 +1,7 @@
 #include "contimo_wire/wire.hpp"
 
+#include "contimo_wire/kinetostatic_wire.hpp"
+
 #include <cctype>
 #include <cmath>
 
@@ -104,12 +106,11 @@ std::optional<std::string> validate_vectors(const char* name, const contimo_msgs
   return std::nullopt;
 }
 
+// The model and its load section (kinetostatic_wire.cpp). Whether the robot is a CDR is the engine's check.
 std::optional<std::string> validate_model(const char* name, const contimo_msgs::Request& r) {
-  if (r.model() == contimo_msgs::MODEL_KINETOSTATIC)
-    return std::string(name) + ": the kinetostatic model is not available yet; use constant_curvature";
-  if (r.model() != contimo_msgs::MODEL_CONSTANT_CURVATURE)
+  if (r.model() != contimo_msgs::MODEL_CONSTANT_CURVATURE && r.model() != contimo_msgs::MODEL_KINETOSTATIC)
     return std::string(name) + ": unknown model " + std::to_string(static_cast<uint32_t>(r.model()));
-  return std::nullopt;
+  return validate_kinetostatic(name, r);
 }
 
 }  // namespace
