@@ -32,6 +32,7 @@ Engine::Engine(EngineConfig config, ReplySink& sink)
   for (const auto& n : shared_.names()) {
     names.push_back(n);
     descriptions_.emplace_back(n, describe_json(shared_.find(n)->description(), -1));
+    kinetostatic_.emplace(n, std::make_unique<const KinetostaticModel>(shared_.find(n)->description()));
   }
   robot_list_json_ = names.dump();
 }
@@ -185,7 +186,8 @@ void Engine::solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply&
   switch (r.op()) {
     case contimo_msgs::OP_IK:
     case contimo_msgs::OP_FK:
-      solve_kinematics(*model, r, reply);
+      if (r.model() == contimo_msgs::MODEL_KINETOSTATIC) solve_kinetostatic(r, reply);
+      else solve_kinematics(*model, r, reply);
       return;
     default:
       reply.status(static_cast<int32_t>(wire::Code::invalid_request));
@@ -212,7 +214,7 @@ void Engine::solve_kinematics(const RobotModel& model, const contimo_msgs::Reque
   }
   reply.solve_time_us(us_between(t0, Clock::now()));
   if (cached) s.seed_source = SeedSource::client_cache;
-  if (r.warm_start() && s.status == Status::ok) cache_.put(key, WarmCache::Entry{s.pose, s.actuation});
+  if (r.warm_start() && s.status == Status::ok) cache_.put(key, WarmCache::Entry{s.pose, s.actuation, std::nullopt});
   wire::fill_reply(s, reply);
 }
 

@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <fastdds/rtps/common/SampleIdentity.h>
 #include <memory>
 #include <mutex>
@@ -14,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "contimo/kinetostatic.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_service/metrics.hpp"
 #include "contimo_service/warm_cache.hpp"
@@ -83,6 +85,8 @@ class Engine {
   void solve(const RobotRegistry& registry, Job& job, contimo_msgs::Reply& reply);
   //! ik/fk with the constant-curvature model and the client's warm start.
   void solve_kinematics(const RobotModel& model, const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
+  //! ik/fk with the kinetostatic model (engine_kinetostatic.cpp): the load, the client's shooting-state warm start.
+  void solve_kinetostatic(const contimo_msgs::Request& r, contimo_msgs::Reply& reply);
   void reply_now(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
                  wire::Code code, std::string message);
   void finish(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
@@ -92,6 +96,8 @@ class Engine {
   ReplySink& sink_;
   RobotRegistry shared_;                 // validation and describe only
   std::vector<RobotRegistry> per_worker_;
+  // One per robot, shared by the workers (immutable, const solves). A planar robot's answers invalid_request.
+  std::map<std::string, std::unique_ptr<const KinetostaticModel>> kinetostatic_;
   std::vector<std::pair<std::string, std::string>> descriptions_;  // name -> describe_json
   std::string robot_list_json_;
   std::size_t worker_count_ = 1;

@@ -19,6 +19,9 @@ class WarmCache {
   struct Entry {
     Vec3 pose = Vec3::Zero();
     Vec3 actuation = Vec3::Zero();
+    //! Kinetostatic model only: the rods' shooting unknowns (contimo::ShootingState::rods; with pose and
+    //! actuation, the whole warm start). Kept here so that one bound and one expiry cover both models.
+    std::optional<Eigen::Matrix<double, 12, 1>> rods;
   };
 
   WarmCache(std::size_t capacity, std::chrono::milliseconds idle_expiry)
