@@ -16,6 +16,12 @@
 #include "contimo/types.hpp"
 #include "contimo_wire/wire.hpp"
 
+namespace contimo {
+struct KinetostaticIkRequest;  // contimo/kinetostatic.hpp
+struct KinetostaticFkRequest;
+struct KinetostaticResult;
+}  // namespace contimo
+
 namespace contimo::client {
 
 using wire::Code;
@@ -78,6 +84,16 @@ class Client {
   //! Sends a raw request as it is (tests and tools); client_id, request_id and sent_ns are set here.
   std::future<Result> send_async(contimo_msgs::Request request, const CallOptions& o = {});
 
+  //! The kinetostatic model (client_kinetostatic.cpp): CallOptions::model is overridden; `request.warm_start` does
+  //! not travel (with CallOptions::warm_start the daemon seeds from this client's last kinetostatic solution).
+  //! Decode the answer with kinetostatic_result().
+  std::future<Result> kinetostatic_ik_async(const std::string& robot, const KinetostaticIkRequest& request,
+                                            const CallOptions& o = {});
+  std::future<Result> kinetostatic_fk_async(const std::string& robot, const KinetostaticFkRequest& request,
+                                            const CallOptions& o = {});
+  Result kinetostatic_ik(const std::string& robot, const KinetostaticIkRequest& request, const CallOptions& o = {});
+  Result kinetostatic_fk(const std::string& robot, const KinetostaticFkRequest& request, const CallOptions& o = {});
+
   Result ik(const std::string& robot, const IkRequest& request, const CallOptions& o = {});
   Result fk(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
   Result ping(const CallOptions& o = {});
@@ -98,6 +114,11 @@ class Client {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+//! The kinetostatic answer of a kinetostatic_ik/fk call (status, common fields and the kinetostatic section;
+//! the shooting state is not on the wire). A call answered without a section (rejected, timed out) gives its
+//! code's message with invalid_request, or the solver status when the reply carried one.
+KinetostaticResult kinetostatic_result(const Result& r);
 
 //! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
 RobotDescription description_of(const Result& r);
