@@ -83,6 +83,36 @@ void append_segment(const json& item, const std::string& path, std::vector<Segme
   if (dwell != 0.0 && out.size() > before) out.back().dwell_after += dwell;
 }
 
+// "model": "cc" (default) or "kinetostatic"; "load" (kinetostatic only): force, moment, gravity, gravity_direction.
+void parse_model_and_load(const json& j, MotionSpec& spec) {
+  if (j.contains("model")) {
+    const json& m = j["model"];
+    if (m == "cc" || m == "constant_curvature") spec.model = MotionModel::constant_curvature;
+    else if (m == "kinetostatic") spec.model = MotionModel::kinetostatic;
+    else fail("spec.model", "expected \"cc\" or \"kinetostatic\"");
+  }
+  if (!j.contains("load")) return;
+  if (spec.model != MotionModel::kinetostatic) fail("spec.load", "a load needs \"model\": \"kinetostatic\"");
+  const json& l = j["load"];
+  const std::string p = "spec.load";
+  if (!l.is_object()) fail(p, "expected an object with force, moment, gravity, gravity_direction");
+  for (const auto& item : l.items())
+    if (item.key() != "force" && item.key() != "moment" && item.key() != "gravity" && item.key() != "gravity_direction")
+      fail(p + "." + item.key(), "unknown key (expected force, moment, gravity or gravity_direction)");
+  if (l.contains("force")) spec.load.force = vec<3>(l, "force", p);
+  if (l.contains("moment")) spec.load.moment = vec<3>(l, "moment", p);
+  if (l.contains("gravity")) {
+    if (!l["gravity"].is_boolean()) fail(p + ".gravity", "expected true or false");
+    spec.load.gravity = l["gravity"].get<bool>();
+  }
+  if (l.contains("gravity_direction")) {
+    const Vec3 g = vec<3>(l, "gravity_direction", p);
+    if (!(std::abs(g.norm() - 1.0) <= 1e-6)) fail(p + ".gravity_direction", "expected a unit vector");
+    spec.load.gravity_direction = g;
+  }
+  if (!spec.load.force.allFinite() || !spec.load.moment.allFinite()) fail(p, "force and moment must be finite");
+}
+
 }  // namespace
 
 MotionSpec parse_motion_spec(const std::string& text) {
@@ -108,6 +138,7 @@ MotionSpec parse_motion_spec(const std::string& text) {
   if (j.contains("actuator_velocity_limit")) spec.actuator_velocity_limit = vec<3>(j, "actuator_velocity_limit", root);
   if (j.contains("rotation_radius")) spec.rotation_radius = number(j, "rotation_radius", root);
   if (j.contains("seed")) spec.seed = vec<3>(j, "seed", root);
+  parse_model_and_load(j, spec);
   const json& segs = get(j, "segments", root);
   if (!segs.is_array() || segs.empty()) fail("spec.segments", "expected a non-empty array");
   for (std::size_t i = 0; i < segs.size(); ++i) append_segment(segs[i], "spec.segments[" + std::to_string(i) + "]", spec.segments);

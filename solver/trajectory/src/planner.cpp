@@ -80,6 +80,9 @@ const char* to_string(CheckKind k) {
 
 Trajectory plan_trajectory(const RobotModel& robot, const MotionSpec& spec) {
   // --- validate the spec ---------------------------------------------------------------------------------------
+  if (spec.model == MotionModel::kinetostatic)  // see MotionModel: never plan a loaded motion without its load
+    return refuse(CheckKind::invalid_spec, "the motion spec asks for the kinetostatic model: plan it with "
+                                           "plan_loaded_trajectory (contimo/loaded_robot_model.hpp)");
   if (spec.segments.empty()) return refuse(CheckKind::invalid_spec, "the motion has no segments");
   if (!(std::isfinite(spec.cycle_time) && spec.cycle_time >= 1e-4 && spec.cycle_time <= 1.0))
     return refuse(CheckKind::invalid_spec, "cycle_time must lie in [1e-4, 1] s");

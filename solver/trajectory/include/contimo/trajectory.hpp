@@ -65,6 +65,23 @@ enum class Linking {
   continuous     //!< one profile over the whole linked path at constant cruise speed (the seed's circle)
 };
 
+//! Which model the plan's IK must use (motion spec key "model").
+enum class MotionModel {
+  constant_curvature,  //!< the RobotModel given to plan_trajectory
+  kinetostatic         //!< the CDR under MotionSpec::load: plan with plan_loaded_trajectory
+                       //!< (contimo/loaded_robot_model.hpp, kinetostatic library); plan_trajectory refuses it,
+                       //!< so a caller without that library cannot plan a loaded motion as an unloaded one
+};
+
+//! The constant payload of a kinetostatic plan (motion spec key "load"). It mirrors contimo::Load, which this
+//! library cannot see (the kinetostatic library depends on the solver, not the other way round).
+struct MotionLoad {
+  bool gravity = true;                     //!< weights of rods, tubes and platform
+  std::optional<Vec3> gravity_direction;   //!< unit vector; default: the robot file's
+  Vec3 force = Vec3::Zero();               //!< external force on the platform centre [N] (the payload's weight)
+  Vec3 moment = Vec3::Zero();              //!< external moment on the platform [N m]
+};
+
 //! What to plan. Velocity and acceleration limits are along the path: m/s and m/s^2 in task space (for the
 //! planar robot phi counts with `rotation_radius` metres per radian); per actuator units for actuator moves.
 struct MotionSpec {
@@ -77,6 +94,8 @@ struct MotionSpec {
   std::optional<double> rotation_radius;          //!< planar: metres of path per radian of phi (default r_p)
   std::optional<Vec3> seed;                       //!< IK seed for the first sample (default: the IK default)
   std::size_t max_samples = 200000;               //!< refuse longer plans (bounded work per request)
+  MotionModel model = MotionModel::constant_curvature;
+  MotionLoad load;                                //!< kinetostatic only
 };
 
 //! Why a trajectory was refused.
