@@ -11,14 +11,19 @@ target_link_libraries(contimo PRIVATE contimo_cli_core CLI11::CLI11)
 contimo_target_options(contimo)
 install(TARGETS contimo RUNTIME DESTINATION bin)
 if(TARGET contimo::kinetostatic)
-  # ik/fk --model kinetostatic: the load-aware CDR model, in process.
+  # ik/fk --model kinetostatic: the load-aware CDR model; plan --model kinetostatic (local backend).
   target_sources(contimo PRIVATE cmd_kinetostatic.cpp)
   target_link_libraries(contimo PRIVATE contimo::kinetostatic nlohmann_json::nlohmann_json)
   target_compile_definitions(contimo PRIVATE CONTIMO_WITH_KINETOSTATIC)
+  target_link_libraries(contimo_cli_core PUBLIC contimo::kinetostatic)
+  target_compile_definitions(contimo_cli_core PRIVATE CONTIMO_WITH_KINETOSTATIC)
 endif()
 if(CONTIMO_BUILD_SERVICE)
   # Without --local, contimo asks contimod over DDS (the client library).
   target_sources(contimo PRIVATE dds_backend.cpp)
   target_link_libraries(contimo PRIVATE contimo::client nlohmann_json::nlohmann_json)
   target_compile_definitions(contimo PRIVATE CONTIMO_WITH_DDS)
+  if(TARGET contimo::kinetostatic)
+    target_sources(contimo PRIVATE kinetostatic_dds.cpp)  # ik/fk --model kinetostatic over the daemon
+  endif()
 endif()

@@ -29,6 +29,31 @@ RobotDescription find_robot(const KinetostaticRun& run) {
   throw std::runtime_error("unknown robot '" + run.robot + "' (known: " + known + ")");
 }
 
+//! In process: one model per run (the CLI solves once).
+class LocalKinetostatic final : public KinetostaticBackend {
+ public:
+  explicit LocalKinetostatic(const KinetostaticRun& run) : run_(run) {}
+  RobotDescription describe(const std::string&) override { return find_robot(run_); }
+  KinetostaticTimed ik(const RobotDescription& d, const KinetostaticIkRequest& r) override {
+    const KinetostaticModel model(d);
+    const auto t0 = std::chrono::steady_clock::now();
+    KinetostaticResult s = model.ik(r);
+    return {std::move(s), since(t0)};
+  }
+  KinetostaticTimed fk(const RobotDescription& d, const KinetostaticFkRequest& r) override {
+    const KinetostaticModel model(d);
+    const auto t0 = std::chrono::steady_clock::now();
+    KinetostaticResult s = model.fk(r);
+    return {std::move(s), since(t0)};
+  }
+
+ private:
+  static double since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
+  const KinetostaticRun& run_;
+};
+
 std::string to_json(const std::string& robot, const std::string& command, const Load& load,
                     const KinetostaticResult& s, double us) {
   json j;
@@ -90,61 +115,74 @@ std::string to_text(const std::string& robot, const std::string& command, const 
 
 }  // namespace
 
-void add_kinetostatic_options(CLI::App& c, KinetostaticCli& k) {
+Load KinetostaticCli::to_load() const {
+  Load l;
+  l.gravity = !no_gravity;
+  if (!load.empty()) l.force = parse_triple("--load", load);
+  if (!moment.empty()) l.moment = parse_triple("--moment", moment);
+  if (!gravity_direction.empty()) l.gravity_direction = parse_triple("--gravity-direction", gravity_direction);
+  return l;
+}
+
+void add_kinetostatic_options(CLI::App& c, KinetostaticCli& k, bool shapes) {
   c.add_option("--model", k.model, "cc (constant curvature, default) or kinetostatic (CDR under load)")
       ->check(CLI::IsMember({"cc", "kinetostatic"}));
   c.add_option("--load", k.load, "fx,fy,fz: external force on the platform [N] (kinetostatic)");
   c.add_option("--moment", k.moment, "mx,my,mz: external moment on the platform [N m] (kinetostatic)");
   c.add_option("--gravity-direction", k.gravity_direction, "gx,gy,gz: direction of gravity (kinetostatic; default: robot file)");
   c.add_flag("--no-gravity", k.no_gravity, "Leave out the robot's own weight (kinetostatic)");
-  c.add_flag("--shapes", k.shapes, "Print each translator's sampled centreline (kinetostatic, JSON)");
+  if (shapes) c.add_flag("--shapes", k.shapes, "Print each translator's sampled centreline (kinetostatic, JSON)");
 }
 
 int run_if_kinetostatic(const KinetostaticCli& k, const KinetostaticRun& run) {
   const std::string command = run.inverse ? "ik" : "fk";
   if (!k.wanted()) {
-    if (k.load.empty() && k.moment.empty() && k.gravity_direction.empty() && !k.no_gravity && !k.shapes) return -1;
+    if (!k.names_load() && !k.shapes) return -1;
     std::cerr << "contimo: --load, --moment, --gravity-direction, --no-gravity and --shapes need --model kinetostatic\n";
     return 2;
   }
   try {
     if (run.robot.empty() && run.robot_file.empty()) throw CLI::RequiredError("--robot");
-    if (!run.local) {
-      std::cerr << "contimo: the daemon does not serve the kinetostatic model yet; run with --local\n";
-      return 2;
+    std::unique_ptr<KinetostaticBackend> backend;
+    if (run.local) {
+      backend = std::make_unique<LocalKinetostatic>(run);
+    } else {
+      if (!run.remote) {
+        std::cerr << "contimo: the daemon client is not available in this build; run with --local\n";
+        return 2;
+      }
+      if (!run.robot_file.empty()) throw CLI::ValidationError("--robot-file", "needs --local");
+      backend = run.remote();
     }
-    Load load;
-    load.gravity = !k.no_gravity;
-    if (!k.load.empty()) load.force = parse_triple("--load", k.load);
-    if (!k.moment.empty()) load.moment = parse_triple("--moment", k.moment);
-    if (!k.gravity_direction.empty()) load.gravity_direction = parse_triple("--gravity-direction", k.gravity_direction);
-    const RobotDescription d = find_robot(run);
-    const KinetostaticModel model(d);
-    if (d.type != RobotType::cdr) {  // the model's own invalid_request says why
-      const KinetostaticResult s = model.ik(KinetostaticIkRequest{});
+    const Load load = k.to_load();
+    const RobotDescription d = backend->describe(run.robot);
+    if (d.type != RobotType::cdr) {  // the model's own invalid_request says why (the daemon's in the same words)
+      KinetostaticIkRequest r;
+      r.load = load;
+      const KinetostaticResult s = backend->ik(d, r).result;
       std::cout << (run.json ? to_json(d.name, command, load, s, 0.0) + "\n" : to_text(d.name, command, s, 0.0));
       return 1;
     }
     if (run.point.empty())
       throw CLI::ValidationError(command, run.inverse ? "--model kinetostatic needs --position x,y,z"
                                                       : "--model kinetostatic needs --actuation q1,q2,q3");
-    const auto t0 = std::chrono::steady_clock::now();
-    KinetostaticResult s;
+    KinetostaticTimed t;
     if (run.inverse) {
       KinetostaticIkRequest r;
       r.target = parse_triple("--position", run.point);
       r.load = load;
       r.sample_shapes = k.shapes;
-      s = model.ik(r);
+      t = backend->ik(d, r);
     } else {
       KinetostaticFkRequest r;
       r.actuation = parse_triple("--actuation", run.point);
       r.load = load;
       r.sample_shapes = k.shapes;
-      s = model.fk(r);
+      t = backend->fk(d, r);
     }
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << (run.json ? to_json(d.name, command, load, s, us) + "\n" : to_text(d.name, command, s, us));
+    const KinetostaticResult& s = t.result;
+    std::cout << (run.json ? to_json(d.name, command, load, s, t.solve_time_us) + "\n"
+                           : to_text(d.name, command, s, t.solve_time_us));
     return s.status == Status::ok ? 0 : 1;
   } catch (const CLI::Error& e) {
     std::cerr << "contimo: " << e.what() << "\n";

@@ -70,6 +70,10 @@ MotionSpec build_spec(const PlanOptions& o) {
   if (o.a_max) spec.a_max = *o.a_max;
   if (o.d_max) spec.d_max = *o.d_max;
   if (o.cycle) spec.cycle_time = *o.cycle;
+  if (o.kinetostatic_load) {
+    spec.model = MotionModel::kinetostatic;
+    spec.load = *o.kinetostatic_load;
+  }
   return spec;
 }
 

@@ -19,6 +19,8 @@ struct PlanOptions {
   std::optional<double> v_max, a_max, d_max, cycle;
   std::string linking;
   bool csv = false;
+  //! --model kinetostatic (with --load ...): plan under this constant payload (overrides the spec file's model).
+  std::optional<MotionLoad> kinetostatic_load;
 };
 
 //! Adds the `plan` subcommand and its options.

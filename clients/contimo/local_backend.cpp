@@ -3,6 +3,9 @@
 
 #include "backend.hpp"
 #include "contimo/robot_registry.hpp"
+#ifdef CONTIMO_WITH_KINETOSTATIC
+#include "contimo/loaded_robot_model.hpp"
+#endif
 
 namespace contimo::cli {
 namespace {
@@ -28,7 +31,15 @@ class LocalBackend final : public Backend {
     return {std::move(s), elapsed_us(t0)};
   }
   RobotDescription describe(const std::string& robot) override { return model(robot).description(); }
-  Trajectory plan(const std::string& robot, const MotionSpec& spec) override { return plan_trajectory(model(robot), spec); }
+  Trajectory plan(const std::string& robot, const MotionSpec& spec) override {
+#ifdef CONTIMO_WITH_KINETOSTATIC
+    if (spec.model == MotionModel::kinetostatic) {
+      const KinetostaticModel loaded(model(robot).description());
+      return plan_loaded_trajectory(loaded, spec);
+    }
+#endif
+    return plan_trajectory(model(robot), spec);  // refuses a kinetostatic spec, saying why
+  }
 
  private:
   static double elapsed_us(std::chrono::steady_clock::time_point t0) {

@@ -15,6 +15,9 @@
 #endif
 #ifdef CONTIMO_WITH_KINETOSTATIC
 #include "cmd_kinetostatic.hpp"
+#ifdef CONTIMO_WITH_DDS
+#include "kinetostatic_dds.hpp"
+#endif
 #endif
 
 namespace {
@@ -104,6 +107,9 @@ int main(int argc, char** argv) {
   cli::add_constrained_option(*ik, constrained_options);
   cli::PlanOptions plan_options;  // plan: trajectories (cmd_plan.cpp)
   auto* plan = cli::add_plan_command(app, plan_options);
+#ifdef CONTIMO_WITH_KINETOSTATIC
+  cli::add_kinetostatic_options(*plan, kin, /*shapes=*/false);  // plan under a constant payload
+#endif
 #ifdef CONTIMO_WITH_DDS
   auto* status = app.add_subcommand("status", "Print the daemon's status topic (workers, queue, counts, latency)");
   auto* ping = app.add_subcommand("ping", "Exit 0 when the daemon answers within --timeout (health check)");
@@ -119,9 +125,27 @@ int main(int argc, char** argv) {
 
 #ifdef CONTIMO_WITH_KINETOSTATIC
   if (ik->parsed() || fk->parsed()) {
-    const cli::KinetostaticRun run{o.local, o.json, ik->parsed(), o.robot, o.robot_file, o.robot_dir,
-                                   ik->parsed() ? o.position : o.actuation};
+    cli::KinetostaticRun run{o.local, o.json, ik->parsed(), o.robot, o.robot_file, o.robot_dir,
+                             ik->parsed() ? o.position : o.actuation, {}};
+#ifdef CONTIMO_WITH_DDS
+    run.remote = [&dds] { return cli::make_dds_kinetostatic_backend(dds); };
+#endif
     if (const int rc = cli::run_if_kinetostatic(kin, run); rc >= 0) return rc;
+  }
+  if (plan->parsed()) {
+    if (!kin.wanted() && kin.names_load()) {
+      std::cerr << "contimo: --load, --moment, --gravity-direction and --no-gravity need --model kinetostatic\n";
+      return 2;
+    }
+    try {
+      if (kin.wanted()) {
+        const Load l = kin.to_load();
+        plan_options.kinetostatic_load = MotionLoad{l.gravity, l.gravity_direction, l.force, l.moment};
+      }
+    } catch (const CLI::Error& e) {
+      std::cerr << "contimo: " << e.what() << "\n";
+      return 2;
+    }
   }
 #endif
 
