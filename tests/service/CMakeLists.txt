@@ -8,6 +8,13 @@ set(CONTIMO_SERVICE_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_D
 gtest_discover_tests(test_service_engine DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+# The kinetostatic model over the service: wire round trip and validation, engine with a fake sink.
+add_executable(test_service_kinetostatic test_kinetostatic_service.cpp)
+target_link_libraries(test_service_kinetostatic PRIVATE contimo_service_core GTest::gmock GTest::gtest_main)
+contimo_target_options(test_service_kinetostatic)
+gtest_discover_tests(test_service_kinetostatic DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service;kinetostatic" TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
 add_executable(test_service_json_log test_json_log.cpp)
 target_link_libraries(test_service_json_log PRIVATE contimo_daemon nlohmann_json::nlohmann_json GTest::gtest_main)
 contimo_target_options(test_service_json_log)
@@ -27,3 +34,17 @@ contimo_target_options(test_service_e2e)
 # (DISCOVERY_TIMEOUT is an option of gtest_discover_tests: after PROPERTIES it swallowed ENVIRONMENT.)
 gtest_discover_tests(test_service_e2e DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# The kinetostatic model end to end: contimod, the client library and `contimo` over the daemon vs --local.
+if(TARGET contimo)
+  add_executable(test_service_e2e_kinetostatic test_e2e_kinetostatic.cpp)
+  target_link_libraries(test_service_e2e_kinetostatic PRIVATE contimo::client nlohmann_json::nlohmann_json
+                                                              GTest::gtest_main)
+  target_compile_definitions(test_service_e2e_kinetostatic PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                                                                   CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
+  add_dependencies(test_service_e2e_kinetostatic contimod contimo)
+  contimo_target_options(test_service_e2e_kinetostatic)
+  gtest_discover_tests(test_service_e2e_kinetostatic DISCOVERY_TIMEOUT 30
+                       PROPERTIES LABELS "service;kinetostatic;cli" TIMEOUT 90 RUN_SERIAL TRUE
+                                  ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+endif()

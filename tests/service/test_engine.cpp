@@ -108,7 +108,7 @@ TEST(Engine, InvalidRequestsAreRejectedWithAMessage) {
   bad.push_back(ik_request(7, cdr_target, "no-such-robot"));
   bad.push_back(ik_request(8, cdr_target, ""));
   bad.push_back(ik_request(9, cdr_target));
-  bad.back().model(contimo_msgs::MODEL_KINETOSTATIC);
+  bad.back().model(static_cast<contimo_msgs::Model>(9));  // unknown (kinetostatic: test_kinetostatic_service.cpp)
   bad.push_back(ik_request(10, cdr_target));
   bad.back().op(static_cast<contimo_msgs::Operation>(77));
   bad.push_back(ik_request(11, cdr_target));
