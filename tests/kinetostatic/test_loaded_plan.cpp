@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "contimo/loaded_robot_model.hpp"
+#include <iostream>
+
 #include "kin_support.hpp"
 
 namespace contimo {
@@ -16,10 +18,11 @@ const KinetostaticModel& model() {
   return m;
 }
 
-//! A 36 mm line across the CDR's workspace, 20 ms samples (~50 of them).
+//! 60 mm along seed 000's circle C2 (radius 150 mm, z = -175 mm, where a 1 kg payload sags by millimetres),
+//! 20 ms samples (~70 of them).
 MotionSpec line_spec() {
   MotionSpec spec;
-  spec.segments.push_back(line(Vec3(0.05, 0.0, -0.20), Vec3(0.08, 0.02, -0.19)));
+  spec.segments.push_back(arc(Eigen::Vector2d(0.0, 0.0), 0.15, 0.0, 0.4, -0.175, -0.175));
   spec.v_max = 0.05;
   spec.a_max = 0.2;
   spec.model = MotionModel::kinetostatic;
@@ -50,7 +53,7 @@ TEST(LoadedPlan, EverySampleHoldsTheLoadedPlatformOnThePathAndTheLoadShowsAsSag)
   ASSERT_GT(loaded.samples.size(), 20u);
   ASSERT_EQ(loaded.samples.size(), unloaded.samples.size());
   const Load load = to_load(loaded_spec.load);
-  double smallest_sag = 1e300;
+  double smallest_sag = 1e300, largest_sag = 0.0;
   for (std::size_t k = 0; k < loaded.samples.size(); ++k) {
     const TrajectorySample &a = loaded.samples[k], &b = unloaded.samples[k];
     ASSERT_LT((a.pose - b.pose).norm(), 1e-9) << k;  // the same path, timed the same
@@ -65,9 +68,11 @@ TEST(LoadedPlan, EverySampleHoldsTheLoadedPlatformOnThePathAndTheLoadShowsAsSag)
     ASSERT_EQ(sagged.status, Status::ok) << k << " " << sagged.message;
     const Vec3 sag = sagged.pose - a.pose;
     smallest_sag = std::min(smallest_sag, sag.norm());
+    largest_sag = std::max(largest_sag, sag.norm());
     EXPECT_LT((here.jacobian * (a.actuation - b.actuation) + sag).norm(), 0.1 * sag.norm()) << k;
   }
-  EXPECT_GT(smallest_sag, 2e-4);  // a 1 kg payload moves this platform by millimetres (README: 2.29 mm mean)
+  std::cout << "1 kg sag along the path: " << smallest_sag * 1e3 << " .. " << largest_sag * 1e3 << " mm\n";
+  EXPECT_GT(smallest_sag, 2e-4);  // measured: 0.41 .. 1.72 mm on this arc
 }
 
 TEST(LoadedPlan, AKinetostaticSpecIsRefusedByThePlainPlanner) {
