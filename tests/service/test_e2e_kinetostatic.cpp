@@ -48,14 +48,14 @@ class Daemon {
 //! A domain of this test process (ctest runs each test in its own process), clear of test_e2e's 10..159.
 int test_domain() { return 160 + static_cast<int>(getpid() % 60); }
 
-struct Run {
+struct CliRun {
   int status = -1;
   std::string out;
 };
 
 //! Runs the contimo CLI with these arguments; stdout and the exit status.
-Run contimo_cli(const std::string& args) {
-  Run r;
+CliRun contimo_cli(const std::string& args) {
+  CliRun r;
   const std::string cmd = std::string(CONTIMO_CLI_PATH) + " " + args + " 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -132,8 +132,8 @@ TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
       "ik --robot planar --pose 0,0,0 --model kinetostatic --json",  // invalid_request, exit 1, both ways
   };
   for (const std::string& args : cases) {
-    const Run local = contimo_cli("--local " + args);
-    const Run dds = contimo_cli(remote + args);
+    const CliRun local = contimo_cli("--local " + args);
+    const CliRun dds = contimo_cli(remote + args);
     ASSERT_FALSE(local.out.empty()) << args;
     ASSERT_FALSE(dds.out.empty()) << args;
     EXPECT_EQ(dds.status, local.status) << args;
@@ -141,7 +141,7 @@ TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
   }
   // Text output too (the solve time line aside).
   const std::string text = "ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic --load 0,0,-9.81";
-  const Run local = contimo_cli("--local " + text), dds = contimo_cli(remote + text);
+  const CliRun local = contimo_cli("--local " + text), dds = contimo_cli(remote + text);
   EXPECT_EQ(local.status, 0);
   EXPECT_EQ(dds.out.substr(0, dds.out.find("  solver")), local.out.substr(0, local.out.find("  solver")));
   // An unknown robot is the same error, exit 3.
