@@ -31,7 +31,7 @@ if(TARGET contimo)
   set_tests_properties(cli.kinetostatic_without_daemon PROPERTIES PASS_REGULAR_EXPRESSION "contimod: timeout" TIMEOUT 20)
   add_test(NAME cli.kinetostatic_plan_json COMMAND contimo --local plan --robot cdr --line 0.05,0,-0.2:0.08,0.02,-0.19
            --model kinetostatic --load 0,0,-9.81 --json)
-  set_tests_properties(cli.kinetostatic_plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"ok\".*\"samples\"")
+  set_tests_properties(cli.kinetostatic_plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"samples\":\\[{.*\"status\":\"ok\"")
   add_test(NAME cli.plan_load_needs_kinetostatic COMMAND contimo --local plan --robot cdr --line 0.05,0,-0.2:0.08,0.02,-0.19
            --load 0,0,-9.81)
   set_tests_properties(cli.plan_load_needs_kinetostatic PROPERTIES PASS_REGULAR_EXPRESSION "need --model kinetostatic")
