@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <condition_variable>
 #include <limits>
 #include <mutex>
@@ -236,6 +237,30 @@ TEST(KinetostaticEngine, WarmStartFromTheClientCacheConvergesInFewerIterations) 
   all = sink.wait(5);
   ASSERT_EQ(all.size(), 5u);
   EXPECT_EQ(wire::to_solution(all[4]).seed_source, SeedSource::default_seed);
+}
+
+// One KinetostaticModel per robot serves every worker (it is immutable): concurrent solves give the same bits as
+// sequential in-process ones (a TSan build of this test checks the sharing too).
+TEST(KinetostaticEngine, WorkersShareOneModelAndAgreeWithSequentialSolves) {
+  RecordingSink sink;
+  EngineConfig cfg;
+  cfg.workers = 4;
+  Engine e(cfg, sink);
+  e.start();
+  std::vector<Vec3> targets;
+  for (int k = 0; k < 24; ++k)
+    targets.push_back(Vec3(0.075 * std::cos(0.26 * k), 0.075 * std::sin(0.26 * k), -0.175 - 0.002 * (k % 5)));
+  for (std::size_t k = 0; k < targets.size(); ++k) e.submit(kin_ik(k, targets[k], kilogram()), Route());
+  const auto all = sink.wait(targets.size());
+  ASSERT_EQ(all.size(), targets.size());
+  for (const auto& r : all) {
+    KinetostaticIkRequest q;
+    q.target = targets[r.request_id()];
+    q.load = kilogram();
+    const KinetostaticResult want = cdr_model().ik(q);
+    ASSERT_EQ(code(r), wire::to_code(want.status)) << r.request_id() << " " << r.message();
+    EXPECT_EQ(wire::to_kinetostatic_result(r).actuation, want.actuation) << r.request_id();
+  }
 }
 
 TEST(KinetostaticEngine, PlanarAndBadLoadsAreInvalidRequestsAndTheEngineKeepsServing) {
