@@ -1,7 +1,7 @@
 # contimo_wire: the one seam between IDL and solver types (daemon and clients).
 # The service needs the kinetostatic feature (model selection per request): it cannot be skipped here.
-if(NOT TARGET contimo::kinetostatic)
-  message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the kinetostatic feature (drop it from CONTIMO_SKIP_FEATURES)")
+if(NOT TARGET contimo::kinetostatic OR NOT TARGET contimo::trajectory)
+  message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the kinetostatic and trajectory features (drop them from CONTIMO_SKIP_FEATURES)")
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/kinetostatic_wire.cpp wire/qos.cpp wire/profile.cpp)
 add_library(contimo::wire ALIAS contimo_wire)

@@ -94,6 +94,14 @@ KinetostaticFkRequest to_kinetostatic_fk(const contimo_msgs::Request& r) {
   return q;
 }
 
+void apply_model(const contimo_msgs::Request& r, MotionSpec& spec) {
+  if (r.model() != contimo_msgs::MODEL_KINETOSTATIC) return;
+  spec.model = MotionModel::kinetostatic;
+  if (r.load().empty()) return;  // no section: the spec's own "load" (default: gravity only) stands
+  const Load l = to_load(r);
+  spec.load = MotionLoad{l.gravity, l.gravity_direction, l.force, l.moment};
+}
+
 void fill_load(const Load& load, bool sample_shapes, contimo_msgs::Request& out) {
   contimo_msgs::LoadSpec l;
   l.gravity_off(!load.gravity);

@@ -170,6 +170,33 @@ TEST(KinetostaticWire, BadLoadsAndMisusedFieldsAreRefusedWithTheReason) {
   EXPECT_EQ(with([](auto& r) { r.load().clear(); }), "");  // no section: gravity only
 }
 
+TEST(KinetostaticWire, APlanRequestCarriesTheModelAndLoadIntoTheSpec) {
+  const std::string text = R"({"v_max": 0.05, "a_max": 0.2, "model": "kinetostatic", "load": {"force": [0, 0, -2]},
+      "segments": [{"line": {"from": [0.05, 0, -0.2], "to": [0.08, 0.02, -0.19]}}]})";
+  contimo_msgs::Request r;
+  r.client_id("c");
+  r.robot("cdr");
+  r.op(contimo_msgs::OP_PLAN);
+  r.motion_spec(text);
+  MotionSpec spec = parse_motion_spec(text);
+  wire::apply_model(r, spec);  // a cc request: the spec's own keys stand
+  EXPECT_EQ(spec.model, MotionModel::kinetostatic);
+  EXPECT_EQ(spec.load.force, Vec3(0.0, 0.0, -2.0));
+  r.model(contimo_msgs::MODEL_KINETOSTATIC);
+  EXPECT_FALSE(wire::validate(r).has_value());
+  wire::apply_model(r, spec);  // no load section: still the spec's load
+  EXPECT_EQ(spec.load.force, Vec3(0.0, 0.0, -2.0));
+  Load l = kilogram();
+  l.gravity = false;
+  wire::fill_load(l, false, r);
+  EXPECT_FALSE(wire::validate(r).has_value());
+  spec = parse_motion_spec(R"({"v_max": 1, "a_max": 1, "segments": [{"line": {"from": [0,0,-0.2], "to": [0,0,-0.21]}}]})");
+  wire::apply_model(r, spec);
+  EXPECT_EQ(spec.model, MotionModel::kinetostatic);
+  EXPECT_EQ(spec.load.force, l.force);
+  EXPECT_FALSE(spec.load.gravity);
+}
+
 TEST(KinetostaticEngine, IkOverTheEngineEqualsTheInProcessModel) {
   RecordingSink sink;
   Engine e(EngineConfig{}, sink);

@@ -7,6 +7,7 @@
 
 #include "contimo.h"
 #include "contimo/kinetostatic.hpp"
+#include "contimo/trajectory.hpp"
 
 namespace contimo::wire {
 
@@ -25,6 +26,11 @@ bool sample_shapes(const contimo_msgs::Request& r);
 //! IDL -> solver. The warm start is left empty: the daemon fills it from its client cache.
 KinetostaticIkRequest to_kinetostatic_ik(const contimo_msgs::Request& r);
 KinetostaticFkRequest to_kinetostatic_fk(const contimo_msgs::Request& r);
+
+//! Plan (OP_PLAN, for the daemon's plan handler): a request with model MODEL_KINETOSTATIC makes the parsed spec
+//! kinetostatic, under Request.load when the request has a load section (it wins over the spec's "load" key), else
+//! under the spec's own load; a constant-curvature request leaves the spec's "model" and "load" keys as parsed. Then plan with contimo::plan_with_model (contimo/loaded_robot_model.hpp).
+void apply_model(const contimo_msgs::Request& r, MotionSpec& spec);
 
 //! Load -> Request.load (client side). Sets model MODEL_KINETOSTATIC.
 void fill_load(const Load& load, bool sample_shapes, contimo_msgs::Request& out);
