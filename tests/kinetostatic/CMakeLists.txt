@@ -26,9 +26,15 @@ if(TARGET contimo)
            --model kinetostatic --load 0,0,-9.81 --json)
   set_tests_properties(cli.kinetostatic_ik_json PROPERTIES PASS_REGULAR_EXPRESSION "\"model\":\"kinetostatic\".*\"status\":\"ok\".*\"tip_wrench\"")
   # Over the daemon (test_e2e_kinetostatic compares it with --local); with no daemon: a clear error, not a stall.
-  add_test(NAME cli.kinetostatic_without_daemon COMMAND contimo --domain 231 --timeout 0.5 ik --robot cdr
-           --position 0.075,0,-0.175 --model kinetostatic)
-  set_tests_properties(cli.kinetostatic_without_daemon PROPERTIES PASS_REGULAR_EXPRESSION "contimod: timeout" TIMEOUT 20)
+  if(CONTIMO_BUILD_SERVICE)
+    add_test(NAME cli.kinetostatic_without_daemon COMMAND contimo --domain 231 --timeout 0.5 ik --robot cdr
+             --position 0.075,0,-0.175 --model kinetostatic)
+    set_tests_properties(cli.kinetostatic_without_daemon PROPERTIES PASS_REGULAR_EXPRESSION "contimod: timeout" TIMEOUT 20)
+  else()
+    add_test(NAME cli.kinetostatic_without_daemon COMMAND contimo ik --robot cdr --position 0.075,0,-0.175
+             --model kinetostatic)
+    set_tests_properties(cli.kinetostatic_without_daemon PROPERTIES PASS_REGULAR_EXPRESSION "not available in this build")
+  endif()
   add_test(NAME cli.kinetostatic_plan_json COMMAND contimo --local plan --robot cdr --line 0.05,0,-0.2:0.08,0.02,-0.19
            --model kinetostatic --load 0,0,-9.81 --json)
   set_tests_properties(cli.kinetostatic_plan_json PROPERTIES PASS_REGULAR_EXPRESSION "\"samples\":\\[{.*\"status\":\"ok\"")
