@@ -13,7 +13,7 @@ add_executable(test_service_kinetostatic test_kinetostatic_service.cpp)
 target_link_libraries(test_service_kinetostatic PRIVATE contimo_service_core GTest::gmock GTest::gtest_main)
 contimo_target_options(test_service_kinetostatic)
 gtest_discover_tests(test_service_kinetostatic DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "service;kinetostatic" TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+                     PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 add_executable(test_service_json_log test_json_log.cpp)
 target_link_libraries(test_service_json_log PRIVATE contimo_daemon nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -45,6 +45,19 @@ if(TARGET contimo)
   add_dependencies(test_service_e2e_kinetostatic contimod contimo)
   contimo_target_options(test_service_e2e_kinetostatic)
   gtest_discover_tests(test_service_e2e_kinetostatic DISCOVERY_TIMEOUT 30
-                       PROPERTIES LABELS "service;kinetostatic;cli" TIMEOUT 90 RUN_SERIAL TRUE
+                       PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE
                                   ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 endif()
+
+# gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
+# named b), so the kinetostatic service tests get their extra labels from a CTest include file that runs after
+# the discovered tests are defined (TEST_INCLUDE_FILES are read in order).
+set(CONTIMO_KIN_LABELS_FILE ${CMAKE_CURRENT_BINARY_DIR}/kinetostatic_labels.cmake)
+file(WRITE ${CONTIMO_KIN_LABELS_FILE}
+     "foreach(t IN LISTS test_service_kinetostatic_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;kinetostatic\")\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_e2e_kinetostatic_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;kinetostatic;cli\")\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_KIN_LABELS_FILE})
