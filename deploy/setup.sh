@@ -65,8 +65,12 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" "${cmake_args[@]}" >/dev/null
 fi
 say "building ($jobs jobs)"
-cmake --build "$build" -j "$jobs" -- --no-print-directory | grep -vE '^\[ *[0-9]+%\] (Built target|Building|Linking)' || true
-[ "${PIPESTATUS[0]}" -eq 0 ] || { echo "setup.sh: build failed" >&2; exit 1; }
+# pipefail: a failed build fails the pipeline; the filter's own "nothing left to print" (grep exit 1) does not.
+if ! cmake --build "$build" -j "$jobs" -- --no-print-directory |
+     { grep -vE '^\[ *[0-9]+%\] (Built target|Building|Linking)' || true; }; then
+  echo "setup.sh: build failed (the compiler's messages are above)" >&2
+  exit 1
+fi
 
 # --- the action --------------------------------------------------------------------------------------------------
 case "$action" in

@@ -1,13 +1,16 @@
 # contimo_wire: the one seam between IDL and solver types (daemon and clients).
-# The constrained-IK and job sections need the feature's plain types (contimo::workspace links no Ipopt).
-if(NOT TARGET contimo_workspace)
-  message(FATAL_ERROR "the service needs solver/constrained (do not list 'constrained' in CONTIMO_SKIP_FEATURES)")
+# The constrained-IK and job sections need the feature's plain types (contimo::workspace links no Ipopt); model
+# selection per request needs the kinetostatic feature and plans the trajectory one: none can be skipped here.
+if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGET contimo::trajectory)
+  message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the constrained, kinetostatic and trajectory features (drop them from CONTIMO_SKIP_FEATURES)")
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
-                        wire/plan_wire.cpp)  # plan: motion spec text, Trajectory <-> Reply.plan
+                        wire/plan_wire.cpp  # plan: motion spec text, Trajectory <-> Reply.plan
+                        wire/kinetostatic_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
-target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps)
+target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory
+                                          contimo::kinetostatic fastrtps)
 target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
 contimo_target_options(contimo_wire)
 
@@ -15,7 +18,8 @@ contimo_target_options(contimo_wire)
 # Constrained IK goes to the Ipopt pool's worker processes (engine_constrained.cpp); jobs run workspace analysis
 # (jobs.cpp). Neither links Ipopt: the daemon cannot run it in-process.
 add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp
-                                        core/engine_constrained.cpp core/jobs.cpp core/engine_plan.cpp)
+                                        core/engine_constrained.cpp core/jobs.cpp core/engine_plan.cpp
+                                        core/engine_kinetostatic.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace
                                            PRIVATE nlohmann_json::nlohmann_json)

@@ -8,6 +8,13 @@ set(CONTIMO_SERVICE_TEST_ENV "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_D
 gtest_discover_tests(test_service_engine DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+# The kinetostatic model over the service: wire round trip and validation, engine with a fake sink.
+add_executable(test_service_kinetostatic test_kinetostatic_service.cpp)
+target_link_libraries(test_service_kinetostatic PRIVATE contimo_service_core GTest::gmock GTest::gtest_main)
+contimo_target_options(test_service_kinetostatic)
+gtest_discover_tests(test_service_kinetostatic DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
 add_executable(test_service_json_log test_json_log.cpp)
 target_link_libraries(test_service_json_log PRIVATE contimo_daemon nlohmann_json::nlohmann_json GTest::gtest_main)
 contimo_target_options(test_service_json_log)
@@ -35,7 +42,7 @@ target_link_libraries(test_service_engine_constrained PRIVATE contimo_service_co
 add_dependencies(test_service_engine_constrained contimo-ipopt-worker)
 contimo_target_options(test_service_engine_constrained)
 gtest_discover_tests(test_service_engine_constrained DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "service;constrained" TIMEOUT 60
+                     PROPERTIES LABELS service TIMEOUT 60
                      ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
 
 # End to end with real processes: constrained IK from several client processes, fault injection through the
@@ -51,7 +58,7 @@ target_compile_definitions(test_service_e2e_constrained PRIVATE CONTIMOD_PATH="$
 add_dependencies(test_service_e2e_constrained contimod contimo_constrained_client contimo contimo-ipopt-worker)
 contimo_target_options(test_service_e2e_constrained)
 gtest_discover_tests(test_service_e2e_constrained DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "service;constrained" TIMEOUT 60 RUN_SERIAL TRUE
+                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE
                      ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 # plan: the engine with a recording sink, and Trajectory <-> Reply.plan.
@@ -73,3 +80,33 @@ add_dependencies(test_service_plan_e2e contimod contimo_check_client contimo con
 contimo_target_options(test_service_plan_e2e)
 gtest_discover_tests(test_service_plan_e2e DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# The kinetostatic model end to end: contimod, the client library and `contimo` over the daemon vs --local.
+if(TARGET contimo)
+  add_executable(test_service_e2e_kinetostatic test_e2e_kinetostatic.cpp)
+  target_link_libraries(test_service_e2e_kinetostatic PRIVATE contimo::client nlohmann_json::nlohmann_json
+                                                              GTest::gtest_main)
+  target_compile_definitions(test_service_e2e_kinetostatic PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                                                                   CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
+  add_dependencies(test_service_e2e_kinetostatic contimod contimo)
+  contimo_target_options(test_service_e2e_kinetostatic)
+  gtest_discover_tests(test_service_e2e_kinetostatic DISCOVERY_TIMEOUT 30
+                       PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE
+                                  ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+endif()
+
+# gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
+# named b), so the kinetostatic and constrained service tests get their extra labels from a CTest include file
+# that runs after the discovered tests are defined (TEST_INCLUDE_FILES are read in order).
+set(CONTIMO_FEATURE_LABELS_FILE ${CMAKE_CURRENT_BINARY_DIR}/feature_labels.cmake)
+file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
+     "foreach(t IN LISTS test_service_kinetostatic_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;kinetostatic\")\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_e2e_kinetostatic_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;kinetostatic;cli\")\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_engine_constrained_TESTS test_service_e2e_constrained_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;constrained\")\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})

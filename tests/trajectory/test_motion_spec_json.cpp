@@ -33,6 +33,11 @@ void expect_equal(const MotionSpec& a, const MotionSpec& b, const std::string& j
   ASSERT_EQ(a.rotation_radius, b.rotation_radius) << json;
   ASSERT_EQ(a.seed, b.seed) << json;
   ASSERT_EQ(a.max_samples, b.max_samples) << json;
+  ASSERT_EQ(a.model, b.model) << json;
+  ASSERT_EQ(a.load.force, b.load.force) << json;
+  ASSERT_EQ(a.load.moment, b.load.moment) << json;
+  ASSERT_EQ(a.load.gravity, b.load.gravity) << json;
+  ASSERT_EQ(a.load.gravity_direction, b.load.gravity_direction) << json;
 }
 
 MotionSpec random_spec(std::mt19937_64& rng) {
@@ -61,6 +66,13 @@ MotionSpec random_spec(std::mt19937_64& rng) {
   if (maybe()) s.rotation_radius = pos(rng);
   if (maybe()) s.seed = v3();
   if (maybe()) s.max_samples = 1 + static_cast<std::size_t>(unit(rng) * 1e6);
+  if (maybe()) {  // a plan under a payload (the kinetostatic model's keys)
+    s.model = MotionModel::kinetostatic;
+    s.load.force = v3() * 100.0;
+    s.load.moment = v3();
+    s.load.gravity = maybe();
+    if (maybe()) s.load.gravity_direction = Vec3(u(rng), u(rng), u(rng) - 2.0).normalized();
+  }
   return s;
 }
 

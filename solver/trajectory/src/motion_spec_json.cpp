@@ -92,6 +92,36 @@ double finite_or_throw(double x, const char* what) {
   return x;
 }
 
+// "model": "cc" (default) or "kinetostatic"; "load" (kinetostatic only): force, moment, gravity, gravity_direction.
+void parse_model_and_load(const json& j, MotionSpec& spec) {
+  if (j.contains("model")) {
+    const json& m = j["model"];
+    if (m == "cc" || m == "constant_curvature") spec.model = MotionModel::constant_curvature;
+    else if (m == "kinetostatic") spec.model = MotionModel::kinetostatic;
+    else fail("spec.model", "expected \"cc\" or \"kinetostatic\"");
+  }
+  if (!j.contains("load")) return;
+  if (spec.model != MotionModel::kinetostatic) fail("spec.load", "a load needs \"model\": \"kinetostatic\"");
+  const json& l = j["load"];
+  const std::string p = "spec.load";
+  if (!l.is_object()) fail(p, "expected an object with force, moment, gravity, gravity_direction");
+  for (const auto& item : l.items())
+    if (item.key() != "force" && item.key() != "moment" && item.key() != "gravity" && item.key() != "gravity_direction")
+      fail(p + "." + item.key(), "unknown key (expected force, moment, gravity or gravity_direction)");
+  if (l.contains("force")) spec.load.force = vec<3>(l, "force", p);
+  if (l.contains("moment")) spec.load.moment = vec<3>(l, "moment", p);
+  if (l.contains("gravity")) {
+    if (!l["gravity"].is_boolean()) fail(p + ".gravity", "expected true or false");
+    spec.load.gravity = l["gravity"].get<bool>();
+  }
+  if (l.contains("gravity_direction")) {
+    const Vec3 g = vec<3>(l, "gravity_direction", p);
+    if (!(std::abs(g.norm() - 1.0) <= 1e-6)) fail(p + ".gravity_direction", "expected a unit vector");
+    spec.load.gravity_direction = g;
+  }
+  if (!spec.load.force.allFinite() || !spec.load.moment.allFinite()) fail(p, "force and moment must be finite");
+}
+
 }  // namespace
 
 // Segments are written in the primitive kinds the struct holds (line, arc, actuator): composite shapes were
@@ -107,6 +137,15 @@ std::string motion_spec_to_json(const MotionSpec& spec) {
   if (spec.rotation_radius) j["rotation_radius"] = finite_or_throw(*spec.rotation_radius, "rotation_radius");
   if (spec.seed) j["seed"] = vec_json(*spec.seed, "seed");
   j["max_samples"] = spec.max_samples;
+  if (spec.model == MotionModel::kinetostatic) {
+    j["model"] = "kinetostatic";
+    json load = {{"force", vec_json(spec.load.force, "load.force")},
+                 {"moment", vec_json(spec.load.moment, "load.moment")},
+                 {"gravity", spec.load.gravity}};
+    if (spec.load.gravity_direction)  // absent: the robot file's direction
+      load["gravity_direction"] = vec_json(*spec.load.gravity_direction, "load.gravity_direction");
+    j["load"] = std::move(load);
+  }
   json segs = json::array();
   for (const Segment& s : spec.segments) {
     json item;
@@ -162,6 +201,7 @@ MotionSpec parse_motion_spec(const std::string& text) {
     if (!m.is_number_unsigned() || m.get<std::size_t>() == 0) fail("spec.max_samples", "expected a positive integer");
     spec.max_samples = m.get<std::size_t>();
   }
+  parse_model_and_load(j, spec);
   const json& segs = get(j, "segments", root);
   if (!segs.is_array() || segs.empty()) fail("spec.segments", "expected a non-empty array");
   for (std::size_t i = 0; i < segs.size(); ++i) append_segment(segs[i], "spec.segments[" + std::to_string(i) + "]", spec.segments);
