@@ -12,7 +12,8 @@ contimo_target_options(contimo_workspace)
 find_package(Threads REQUIRED)
 target_link_libraries(contimo_workspace PRIVATE Threads::Threads)
 
-add_library(contimo_constrained src/constrained_ik.cpp src/cdr_nlp.cpp src/planar_nlp.cpp src/ipopt_runner.cpp)
+add_library(contimo_constrained src/constrained_ik.cpp src/cdr_nlp.cpp src/planar_nlp.cpp src/ipopt_runner.cpp
+                               src/ipopt_process.cpp)  # linked only by programs that call configure_ipopt_process()
 add_library(contimo::constrained ALIAS contimo_constrained)
 target_include_directories(contimo_constrained PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

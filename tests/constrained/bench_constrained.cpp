@@ -11,6 +11,7 @@
 
 #include "contimo_test/bench_main.hpp"
 #include "contimo/constrained_ik.hpp"
+#include "contimo/ipopt_process.hpp"
 #include "contimo/robot_description.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo_pool/ipopt_pool.hpp"
@@ -47,7 +48,16 @@ void percentiles(benchmark::State& state, std::vector<double>& us) {
   state.counters["p90_ms"] = us[us.size() * 9 / 10] / 1000.0;
 }
 
-void BM_ConstrainedIk(benchmark::State& state, const char* name, bool warm) {
+//! Runs the benchmark body in an untuned process (glibc malloc defaults, Ipopt's getrusage clock) when asked, and
+//! restores the tuning main() set (contimo/ipopt_process.hpp) afterwards.
+class ProcessTuning {
+ public:
+  explicit ProcessTuning(bool tuned) { constrained::configure_ipopt_process(tuned); }
+  ~ProcessTuning() { constrained::configure_ipopt_process(true); }
+};
+
+void BM_ConstrainedIk(benchmark::State& state, const char* name, bool warm, bool tuned) {
+  const ProcessTuning tuning(tuned);
   const RobotModel& m = robot(name);
   ConstrainedIk solver(m);
   const std::vector<Vec3> targets = outside_targets(name);
@@ -99,7 +109,8 @@ class TinyNlp final : public constrained::NlpProblem {
   std::vector<std::pair<int, int>> s_{{0, 0}, {0, 1}};
 };
 
-void BM_BaselineTinyNlp(benchmark::State& state) {
+void BM_BaselineTinyNlp(benchmark::State& state, bool tuned) {
+  const ProcessTuning tuning(tuned);
   TinyNlp nlp;
   std::vector<double> us;
   for (auto _ : state) {
@@ -154,11 +165,13 @@ void BM_CdrWorkspace(benchmark::State& state) {
   state.counters["vs_seed"] = w.measure * 1e9 / 9.47e7;
 }
 
-BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/cold, "cdr", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/warm, "cdr", true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ConstrainedIk, planar/cold, "planar", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ConstrainedIk, planar/warm, "planar", true)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_BaselineTinyNlp)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/cold, "cdr", false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/warm, "cdr", true, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConstrainedIk, planar/cold, "planar", false, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConstrainedIk, planar/warm, "planar", true, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/warm/untuned, "cdr", true, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BaselineTinyNlp, tuned, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BaselineTinyNlp, untuned, false)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PoolThroughput)->Arg(1)->Arg(2)->Threads(4)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CdrWorkspace)->Args({5, 1})->Args({5, 0})->Iterations(1)->Unit(benchmark::kSecond);
 
@@ -167,12 +180,19 @@ class RatioReporter : public contimo::test::RecordingReporter {
  public:
   void Finalize() override {
     ConsoleReporter::Finalize();
-    const double base = counters_["BM_BaselineTinyNlp:p50_ms"];
+    const double base = counters_["BM_BaselineTinyNlp/tuned:p50_ms"];
     std::cout << "\nconstrained IK p50 / tiny-NLP baseline p50 (same run, baseline " << base << " ms):\n";
     for (const char* n : {"cdr/cold", "cdr/warm", "planar/cold", "planar/warm"}) {
       const double p50 = counters_[std::string("BM_ConstrainedIk/") + n + ":p50_ms"];
       if (p50 > 0 && base > 0) std::cout << "  " << n << ": " << p50 << " ms, ratio " << p50 / base << "\n";
     }
+    const double untuned = counters_["BM_BaselineTinyNlp/untuned:p50_ms"];
+    const double cdr_untuned = counters_["BM_ConstrainedIk/cdr/warm/untuned:p50_ms"];
+    const double cdr_warm = counters_["BM_ConstrainedIk/cdr/warm:p50_ms"];
+    if (untuned > 0 && base > 0)
+      std::cout << "process tuning (contimo/ipopt_process.hpp), untuned / tuned p50: tiny NLP " << untuned / base
+                << (cdr_untuned > 0 && cdr_warm > 0 ? ", cdr/warm " + std::to_string(cdr_untuned / cdr_warm) : "")
+                << "\n";
     double one = 0, two = 0;
     for (const auto& kv : counters_) {
       if (kv.first.find("BM_PoolThroughput/1/") == 0 && kv.first.find(":items_per_second") != std::string::npos) one = kv.second;
@@ -186,6 +206,7 @@ class RatioReporter : public contimo::test::RecordingReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  contimo::constrained::configure_ipopt_process();  // as in contimo-ipopt-worker
   RatioReporter reporter;
   return contimo::test::run_benchmarks(argc, argv, reporter);
 }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "contimo/ipopt_process.hpp"
 #include "contimo/robot_registry.hpp"
 #include "protocol.hpp"
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  contimo::constrained::configure_ipopt_process();  // Ipopt's timing clock, malloc thresholds: see the header
   // Keep the protocol channel private: anything a library prints to stdout must not corrupt the frames.
   const int in = ::dup(0), out = ::dup(1);
   ::dup2(2, 1);
