@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's run command: start contimod on a private DDS domain (loopback profile), ask it a few
-# questions with `contimo` (ik, fk, a planned trajectory), run the pick-and-place scheduler against it, then
+# questions with `contimo` (ik, fk, under load, constrained, a workspace job, planned trajectories), run the pick-and-place scheduler against it, then
 # stop it with SIGTERM and check that it exits 0.
 # Usage: deploy/run-demo.sh [BUILD_DIR]   (default ./build)
 set -euo pipefail
@@ -36,11 +36,15 @@ run ik --robot cdr --position 0.075,0,-0.175
 run fk --robot cdr --actuation 0.3452424983441996,0.32161708600025807,0.32161708600025807
 run ik --robot planar --pose 0.05,0,0.17453292519943295 --json
 run fk --robot planar --actuation 0.010146341178140603,0.004283924006576045,0.0013318983756904939
+# The same target with a 1 kg payload on the platform: the load-aware (Cosserat rod) model, and how far it sags.
+run ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic --load 0,0,-9.81
 # Beyond the CDR's reach: the nearest feasible pose from the daemon's Ipopt worker processes (exit 1: not ok).
 run ik --robot cdr --position 0.4,0,-0.175 --constrained always || true
 # A workspace job with progress on stderr (contimo-ipopt-worker is found beside contimod or in the build tree).
 run workspace --robot planar --resolution 0.004
 run plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4
+# A short move planned under the 1 kg payload: every sample's actuation holds the loaded platform on the path.
+run plan --robot cdr --line 0.05,0,-0.2:0.08,0.02,-0.19 --model kinetostatic --load 0,0,-9.81
 # The scheduler plans every job through the daemon (4 in flight); one example job is out of reach, refused.
 echo "\$ contimo-pick-and-place --jobs clients/pick_and_place/jobs.example.json"
 "$pnp" --domain "$domain" --timeout 5 --jobs "$jobs"

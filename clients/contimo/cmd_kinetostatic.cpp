@@ -108,8 +108,8 @@ std::string to_text(const std::string& robot, const std::string& command, const 
     o << "  tip force " << i + 1 << "     " << row(s.translators[i].tip_force, "%10.4f") << "  N\n";
   o << "  equilibrium     position " << fmt("%.2e", s.residual.position) << " m, tangent "
     << fmt("%.2e", s.residual.tangent) << " rad, force " << fmt("%.2e", s.residual.force) << " N\n";
-  o << "  solver          " << s.iterations << " iterations, " << s.load_steps << " load steps, seed "
-    << to_string(s.seed_source) << ", " << fmt("%.1f", us) << " us\n";
+  o << "  solver          " << s.iterations << " iterations, " << s.load_steps
+    << (s.load_steps == 1 ? " load step" : " load steps") << ", seed " << to_string(s.seed_source) << ", " << fmt("%.1f", us) << " us\n";
   return o.str();
 }
 

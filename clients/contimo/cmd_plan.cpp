@@ -110,7 +110,7 @@ void print_csv(const Trajectory& t) {
 void print_text(const std::string& robot, const MotionSpec& spec, const Trajectory& t) {
   std::cout << robot << " plan: " << to_string(t.status) << "\n";
   if (!t.message.empty()) std::cout << "  " << t.message << "\n";
-  std::cout << "  " << spec.segments.size() << " segments, "
+  std::cout << "  " << spec.segments.size() << (spec.segments.size() == 1 ? " segment, " : " segments, ")
             << (spec.linking == Linking::continuous ? "continuous" : "rest-to-rest") << ", length " << t.length
             << " m, duration " << t.duration << " s";
   if (t.status != Status::ok) {

@@ -163,10 +163,10 @@ int run_status(const DdsOptions& options, bool json) {
     std::printf("  ipopt       %d workers, %llu restarts\n  jobs        %d running, %d kept\n", s.ipopt_workers(),
                 static_cast<unsigned long long>(s.ipopt_restarts()), s.jobs_running(), s.jobs_kept());
     for (const auto& cnt : s.counts())
-      std::printf("  %-9s %-18s %llu\n", cnt.op().c_str(), wire::to_string(static_cast<Code>(cnt.status())),
+      std::printf("  %-10s %-18s %llu\n", cnt.op().c_str(), wire::to_string(static_cast<Code>(cnt.status())),
                   static_cast<unsigned long long>(cnt.count()));
     for (const auto& l : s.latency())
-      std::printf("  latency %-9s p50 %.0f us  p90 %.0f us  p99 %.0f us  max %.0f us  (%llu samples)\n",
+      std::printf("  latency %-10s p50 %.0f us  p90 %.0f us  p99 %.0f us  max %.0f us  (%llu samples)\n",
                   l.op().c_str(), l.p50_us(), l.p90_us(), l.p99_us(), l.max_us(),
                   static_cast<unsigned long long>(l.samples()));
   }
