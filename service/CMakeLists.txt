@@ -17,7 +17,7 @@ contimo_target_options(contimo_wire)
 # contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
 # Constrained IK goes to the Ipopt pool's worker processes (engine_constrained.cpp); jobs run workspace analysis
 # (jobs.cpp). Neither links Ipopt: the daemon cannot run it in-process.
-add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp
+add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp
                                         core/engine_constrained.cpp core/jobs.cpp core/engine_plan.cpp
                                         core/engine_kinetostatic.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
