@@ -5,6 +5,7 @@ if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGE
   message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the constrained, kinetostatic and trajectory features (drop them from CONTIMO_SKIP_FEATURES)")
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
+                        wire/participant.cpp  # the participant and entities daemon and clients share
                         wire/plan_wire.cpp  # plan: motion spec text, Trajectory <-> Reply.plan
                         wire/kinetostatic_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)

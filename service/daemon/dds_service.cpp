@@ -10,14 +10,12 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <spdlog/spdlog.h>
 #include <stdexcept>
 #include <unistd.h>
 
 #include "contimoPubSubTypes.h"
-#include "contimo_idl/type_objects.hpp"
-#include "contimo_wire/profile.hpp"
+#include "contimo_wire/participant.hpp"
 #include "contimo_wire/qos.hpp"
 #include "reply_router.hpp"
 
@@ -26,11 +24,7 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-template <class T>
-T* check(T* entity, const char* what) {
-  if (!entity) throw std::runtime_error(std::string("cannot create the DDS ") + what);
-  return entity;
-}
+using wire::check_created;
 
 }  // namespace
 
@@ -72,37 +66,25 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
 
   explicit Impl(DaemonConfig& c) : config(c) {
     engine = std::make_unique<Engine>(config.engine, *this);
-    wire::load_profile(config.profile);
-    idl::register_type_objects();
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
-    pqos.name("contimod " + config.instance_id);
     // Discovery callbacks only: every entity's own statuses stay with its own listener.
-    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(config.domain), pqos, &discovery,
-                                                    fdds::StatusMask::none()),
-                        "participant");
-    fdds::TypeSupport request_type(new contimo_msgs::RequestPubSubType());
-    fdds::TypeSupport reply_type(new contimo_msgs::ReplyPubSubType());
-    fdds::TypeSupport status_type(new contimo_msgs::ServiceStatusPubSubType());
-    request_type.register_type(participant);
-    reply_type.register_type(participant);
-    status_type.register_type(participant);
-    request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
-                                                    fdds::TOPIC_QOS_DEFAULT), "request topic");
-    status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
-                                                   fdds::TOPIC_QOS_DEFAULT), "status topic");
-    publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
-    subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
-    router = std::make_unique<ReplyRouter>(*participant, *publisher, reply_type.get_type_name(), config.max_clients);
+    const wire::ParticipantEntities dds = wire::create_participant(
+        {config.profile, config.domain, "contimod " + config.instance_id, &discovery, fdds::StatusMask::none()});
+    participant = dds.participant;
+    publisher = dds.publisher;
+    subscriber = dds.subscriber;
+    request_topic = dds.request_topic;
+    status_topic = dds.status_topic;
+    router = std::make_unique<ReplyRouter>(*participant, *publisher, dds.reply_type, config.max_clients);
     discovery.router.store(router.get());
-    status_writer = check(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
+    status_writer =
+        check_created(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
   }
 
   void start() {
     engine->start();
     // The reader comes last: requests arrive only once the workers and the reply writer exist.
-    request_reader = check(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
-                           "request reader");
+    request_reader = check_created(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
+                                   "request reader");
     status_thread = std::thread([this] { status_loop(); });
   }
 

@@ -12,7 +12,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <mutex>
 #include <random>
@@ -21,8 +20,7 @@
 #include <unistd.h>
 
 #include "contimoPubSubTypes.h"
-#include "contimo_idl/type_objects.hpp"
-#include "contimo_wire/profile.hpp"
+#include "contimo_wire/participant.hpp"
 #include "contimo_wire/qos.hpp"
 
 namespace contimo::client {
@@ -32,11 +30,7 @@ namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-template <class T>
-T* check(T* entity, const char* what) {
-  if (!entity) throw std::runtime_error(std::string("cannot create the DDS ") + what);
-  return entity;
-}
+using wire::check_created;
 
 uint64_t now_ns() {
   return static_cast<uint64_t>(
@@ -119,31 +113,21 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     if (!wire::valid_client_id(options.client_id))
       throw std::runtime_error("client_id must be 1.." + std::to_string(wire::max_id_length) +
                                " letters, digits, '.', '_' or '-'");
-    wire::load_profile(options.profile);
-    idl::register_type_objects();
-    auto* factory = fdds::DomainParticipantFactory::get_instance();
-    fdds::DomainParticipantQos pqos = factory->get_default_participant_qos();
-    pqos.name("contimo client " + options.client_id);
-    participant = check(factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos),
-                        "participant");
-    fdds::TypeSupport request_type(new contimo_msgs::RequestPubSubType());
-    fdds::TypeSupport reply_type(new contimo_msgs::ReplyPubSubType());
-    fdds::TypeSupport status_type(new contimo_msgs::ServiceStatusPubSubType());
-    request_type.register_type(participant);
-    reply_type.register_type(participant);
-    status_type.register_type(participant);
-    request_topic = check(participant->create_topic(wire::request_topic, request_type.get_type_name(),
-                                                    fdds::TOPIC_QOS_DEFAULT), "request topic");
+    const wire::ParticipantEntities dds = wire::create_participant(
+        {options.profile, options.domain, "contimo client " + options.client_id});
+    participant = dds.participant;
+    publisher = dds.publisher;
+    subscriber = dds.subscriber;
+    request_topic = dds.request_topic;
+    status_topic = dds.status_topic;
     // This client's own reply topic: the daemon creates a writer on it when it discovers this reader.
-    reply_topic = check(participant->create_topic(wire::reply_topic_for(options.client_id),
-                                                  reply_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT),
-                        "reply topic");
-    status_topic = check(participant->create_topic(wire::status_topic, status_type.get_type_name(),
-                                                   fdds::TOPIC_QOS_DEFAULT), "status topic");
-    publisher = check(participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), "publisher");
-    subscriber = check(participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
-    reader = check(subscriber->create_datareader(reply_topic, wire::reply_reader_qos(), this), "reply reader");
-    writer = check(publisher->create_datawriter(request_topic, wire::request_writer_qos(), this), "request writer");
+    reply_topic = check_created(participant->create_topic(wire::reply_topic_for(options.client_id), dds.reply_type,
+                                                          fdds::TOPIC_QOS_DEFAULT),
+                                "reply topic");
+    reader = check_created(subscriber->create_datareader(reply_topic, wire::reply_reader_qos(), this),
+                           "reply reader");
+    writer = check_created(publisher->create_datawriter(request_topic, wire::request_writer_qos(), this),
+                           "request writer");
     reaper = std::thread([this] { reap_loop(); });
   }
 
@@ -369,8 +353,8 @@ std::vector<contimo_msgs::ServiceStatus> Client::status(Millis timeout) {
   Impl& m = *impl_;
   std::lock_guard<std::mutex> lock(m.status_mutex);
   if (!m.status_reader)
-    m.status_reader = check(m.subscriber->create_datareader(m.status_topic, wire::status_reader_qos()),
-                            "status reader");
+    m.status_reader = check_created(m.subscriber->create_datareader(m.status_topic, wire::status_reader_qos()),
+                                    "status reader");
   std::map<std::string, contimo_msgs::ServiceStatus> latest;
   const auto deadline = Clock::now() + timeout;
   while (latest.empty()) {
