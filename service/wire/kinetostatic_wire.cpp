@@ -3,27 +3,15 @@
 
 #include <cmath>
 
+#include "array_conversions.hpp"
+
 namespace contimo::wire {
 namespace {
 
-template <std::size_t N>
-void put(const Vec3& v, std::array<double, N>& out) {
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v(i);
-}
-template <std::size_t N>
-Vec3 get(const std::array<double, N>& a) {
-  return Vec3(a[0], a[1], a[2]);
-}
-void put(const Mat3& m, std::array<double, 9>& out) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = m(r, c);
-}
-Mat3 get(const std::array<double, 9>& a) {
-  Mat3 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = a[static_cast<std::size_t>(3 * r + c)];
-  return m;
-}
+using arrays::get;
+using arrays::put;
+using arrays::vec3;
+
 bool finite(const std::array<double, 3>& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
@@ -80,7 +68,7 @@ bool sample_shapes(const contimo_msgs::Request& r) { return !r.load().empty() &&
 
 KinetostaticIkRequest to_kinetostatic_ik(const contimo_msgs::Request& r) {
   KinetostaticIkRequest q;
-  q.target = Vec3(r.input()[0], r.input()[1], r.input()[2]);
+  q.target = vec3(r.input());
   q.load = to_load(r);
   q.sample_shapes = sample_shapes(r);
   return q;
@@ -88,7 +76,7 @@ KinetostaticIkRequest to_kinetostatic_ik(const contimo_msgs::Request& r) {
 
 KinetostaticFkRequest to_kinetostatic_fk(const contimo_msgs::Request& r) {
   KinetostaticFkRequest q;
-  q.actuation = Vec3(r.input()[0], r.input()[1], r.input()[2]);
+  q.actuation = vec3(r.input());
   q.load = to_load(r);
   q.sample_shapes = sample_shapes(r);
   return q;

@@ -1,14 +1,13 @@
 #include "contimo_wire/plan_wire.hpp"
 
+#include "array_conversions.hpp"
 #include "contimo_wire/wire.hpp"
 
 namespace contimo::wire {
 namespace {
 
-void put(const Vec3& v, std::array<double, 3>& out) {
-  for (std::size_t i = 0; i < 3; ++i) out[i] = v(static_cast<Eigen::Index>(i));
-}
-Vec3 get(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
+using arrays::get;
+using arrays::put;
 
 CheckKind check_kind(int32_t k) {
   const int32_t last = static_cast<int32_t>(CheckKind::not_converged);

@@ -7,6 +7,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "array_conversions.hpp"
+
 namespace contimo::wire {
 namespace {
 
@@ -16,26 +18,9 @@ bool all_finite(const std::vector<double>& v) {
   return true;
 }
 
-Vec3 vec3(const std::vector<double>& v) { return Vec3(v[0], v[1], v[2]); }
-
-template <std::size_t N>
-void put(const Vec3& v, std::array<double, N>& out) {
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v(i);
-}
-template <std::size_t N>
-Vec3 get(const std::array<double, N>& a) {
-  return Vec3(a[0], a[1], a[2]);
-}
-void put(const Mat3& m, std::array<double, 9>& out) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = m(r, c);
-}
-Mat3 get(const std::array<double, 9>& a) {
-  Mat3 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = a[static_cast<std::size_t>(3 * r + c)];
-  return m;
-}
+using arrays::get;
+using arrays::put;
+using arrays::vec3;
 
 }  // namespace
 
