@@ -7,6 +7,7 @@
 
 #include "contimo_client/client.hpp"
 #include "contimo_wire/job_wire.hpp"
+#include "dds_errors.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -39,11 +40,11 @@ class DdsBackend final : public Backend {
     };
     client::JobOutcome job = client::run_workspace_job(client_, robot, r, bar, cancel, call_);
     if (job.code != Code::ok) {
-      if (job.code == Code::invalid_request) throw std::runtime_error(strip(job.message, "job_start"));
+      if (job.code == Code::invalid_request) throw std::runtime_error(strip_op(job.message, "job_start"));
       client::Result failed;
       failed.code = job.code;
       failed.message = job.message;
-      throw failure(failed);
+      throw service_failure(failed);
     }
     if (job.state == contimo_msgs::JOB_COMPLETED && job.workspace) return std::move(*job.workspace);
     WorkspaceResult w;
@@ -60,8 +61,8 @@ class DdsBackend final : public Backend {
       for (const auto& n : nlohmann::json::parse(r.description)) known += (known.empty() ? "" : ", ") + n.get<std::string>();
       throw std::runtime_error("unknown robot '' (known: " + known + ")");
     }
-    if (r.code == Code::invalid_request) throw std::runtime_error(strip(r.message, "describe"));
-    if (!r.ok()) throw failure(r);
+    if (r.code == Code::invalid_request) throw std::runtime_error(strip_op(r.message, "describe"));
+    if (!r.ok()) throw service_failure(r);
     return client::description_of(r);
   }
 
@@ -79,8 +80,8 @@ class DdsBackend final : public Backend {
     }
     client::Result r = client_.plan(robot, text, call_);
     if (r.code == Code::invalid_request && r.message.find(": unknown robot '") != std::string::npos)
-      throw std::runtime_error(strip(r.message, "plan"));
-    if (static_cast<int>(r.code) >= 100) throw failure(r);
+      throw std::runtime_error(strip_op(r.message, "plan"));
+    if (static_cast<int>(r.code) >= 100) throw service_failure(r);
     return client::trajectory_of(r);
   }
 
@@ -88,17 +89,9 @@ class DdsBackend final : public Backend {
   //! Service statuses and unknown robots become errors, as the local backend throws them.
   static Timed timed(const char* op, client::Result r) {
     if (r.code == Code::invalid_request && r.message.find(": unknown robot '") != std::string::npos)
-      throw std::runtime_error(strip(r.message, op));
-    if (static_cast<int>(r.code) >= 100) throw failure(r);
+      throw std::runtime_error(strip_op(r.message, op));
+    if (static_cast<int>(r.code) >= 100) throw service_failure(r);
     return {std::move(r.solution), r.solve_time_us};
-  }
-  static std::string strip(const std::string& message, const char* op) {
-    const std::string prefix = std::string(op) + ": ";
-    return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
-  }
-  static std::runtime_error failure(const client::Result& r) {
-    return std::runtime_error(std::string("contimod: ") + wire::to_string(r.code) +
-                              (r.message.empty() ? "" : ": " + r.message));
   }
 
   client::Client client_;

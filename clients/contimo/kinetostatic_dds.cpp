@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "contimo_client/client.hpp"
+#include "dds_errors.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -20,8 +21,8 @@ class DdsKinetostatic final : public KinetostaticBackend {
 
   RobotDescription describe(const std::string& robot) override {
     client::Result r = client_.describe(robot, call_);
-    if (r.code == Code::invalid_request) throw std::runtime_error(strip(r.message, "describe"));
-    if (!r.ok()) throw failure(r);
+    if (r.code == Code::invalid_request) throw std::runtime_error(strip_op(r.message, "describe"));
+    if (!r.ok()) throw service_failure(r);
     return client::description_of(r);
   }
   KinetostaticTimed ik(const RobotDescription& d, const KinetostaticIkRequest& q) override {
@@ -34,18 +35,10 @@ class DdsKinetostatic final : public KinetostaticBackend {
  private:
   //! Service statuses are errors (exit 3), as in the constant-curvature DDS backend; solver statuses are answers.
   static KinetostaticTimed timed(const char* op, const client::Result& r) {
-    if (static_cast<int>(r.code) >= 100) throw failure(r);
+    if (static_cast<int>(r.code) >= 100) throw service_failure(r);
     if (!r.reply && r.code == Code::invalid_request)  // refused before solving (validation): say it as --local would
-      throw std::runtime_error(strip(r.message, op));
+      throw std::runtime_error(strip_op(r.message, op));
     return {client::kinetostatic_result(r), r.solve_time_us};
-  }
-  static std::string strip(const std::string& message, const char* op) {
-    const std::string prefix = std::string(op) + ": ";
-    return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
-  }
-  static std::runtime_error failure(const client::Result& r) {
-    return std::runtime_error(std::string("contimod: ") + wire::to_string(r.code) +
-                              (r.message.empty() ? "" : ": " + r.message));
   }
 
   client::Client client_;

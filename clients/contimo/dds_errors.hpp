@@ -1,0 +1,24 @@
+#pragma once
+// How the DDS backends (constant curvature: dds_backend.cpp, kinetostatic: kinetostatic_dds.cpp) turn a
+// contimod answer into the error the local backend would have thrown, so both say failures the same way.
+
+#include <stdexcept>
+#include <string>
+
+#include "contimo_client/client.hpp"
+
+namespace contimo::cli {
+
+//! The daemon prefixes validation messages with the operation ("ik: ..."); the local backend does not.
+inline std::string strip_op(const std::string& message, const char* op) {
+  const std::string prefix = std::string(op) + ": ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+
+//! A service status (overloaded, deadline_exceeded, ...) as an error naming the daemon.
+inline std::runtime_error service_failure(const client::Result& r) {
+  return std::runtime_error(std::string("contimod: ") + wire::to_string(r.code) +
+                            (r.message.empty() ? "" : ": " + r.message));
+}
+
+}  // namespace contimo::cli
