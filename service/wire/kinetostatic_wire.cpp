@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "array_conversions.hpp"
+#include "reply_fields.hpp"
 
 namespace contimo::wire {
 namespace {
@@ -132,12 +133,7 @@ void fill_reply(const KinetostaticResult& s, contimo_msgs::Reply& out) {
   put(s.jacobian, out.jacobian());
   out.iterations(s.iterations);
   out.residual(s.residual.position);
-  out.limit_kind(static_cast<int32_t>(s.limit.kind));
-  out.limit_chain(s.limit.chain);
-  out.limit_value(s.limit.value);
-  out.limit_lower(s.limit.lower);
-  out.limit_upper(s.limit.upper);
-  out.seed_source(static_cast<int32_t>(s.seed_source));
+  reply_fields::put_limit(s.limit, s.seed_source, out);
   contimo_msgs::KinetostaticResultMsg k;
   put(s.compliance, k.compliance());
   put(s.inverse_jacobian, k.inverse_jacobian());
@@ -173,14 +169,8 @@ KinetostaticResult to_kinetostatic_result(const contimo_msgs::Reply& r) {
   s.bending_plane = get(r.bending_plane());
   s.jacobian = get(r.jacobian());
   s.iterations = r.iterations();
-  const int32_t lk = r.limit_kind();
-  s.limit.kind = lk >= 0 && lk <= 3 ? static_cast<LimitKind>(lk) : LimitKind::none;
-  s.limit.chain = r.limit_chain();
-  s.limit.value = r.limit_value();
-  s.limit.lower = r.limit_lower();
-  s.limit.upper = r.limit_upper();
-  const int32_t ss = r.seed_source();
-  s.seed_source = ss >= 0 && ss <= 2 ? static_cast<SeedSource>(ss) : SeedSource::default_seed;
+  s.limit = reply_fields::get_limit(r);
+  s.seed_source = reply_fields::get_seed_source(r);
   s.residual.position = r.residual();
   if (r.kinetostatic().empty()) return s;
   const contimo_msgs::KinetostaticResultMsg& k = r.kinetostatic()[0];

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "array_conversions.hpp"
+#include "reply_fields.hpp"
 
 namespace contimo::wire {
 namespace {
@@ -190,12 +191,7 @@ void fill_reply(const Solution& s, contimo_msgs::Reply& out) {
   for (std::size_t i = 0; i < 3; ++i) out.roots_per_chain()[i] = s.roots_per_chain[i];
   out.iterations(s.iterations);
   out.residual(s.residual);
-  out.limit_kind(static_cast<int32_t>(s.limit.kind));
-  out.limit_chain(s.limit.chain);
-  out.limit_value(s.limit.value);
-  out.limit_lower(s.limit.lower);
-  out.limit_upper(s.limit.upper);
-  out.seed_source(static_cast<int32_t>(s.seed_source));
+  reply_fields::put_limit(s.limit, s.seed_source, out);
 }
 
 Solution to_solution(const contimo_msgs::Reply& r) {
@@ -221,14 +217,8 @@ Solution to_solution(const contimo_msgs::Reply& r) {
   for (std::size_t i = 0; i < 3; ++i) s.roots_per_chain[i] = r.roots_per_chain()[i];
   s.iterations = r.iterations();
   s.residual = r.residual();
-  const int32_t lk = r.limit_kind();
-  s.limit.kind = lk >= 0 && lk <= 3 ? static_cast<LimitKind>(lk) : LimitKind::none;
-  s.limit.chain = r.limit_chain();
-  s.limit.value = r.limit_value();
-  s.limit.lower = r.limit_lower();
-  s.limit.upper = r.limit_upper();
-  const int32_t ss = r.seed_source();
-  s.seed_source = ss >= 0 && ss <= 2 ? static_cast<SeedSource>(ss) : SeedSource::default_seed;
+  s.limit = reply_fields::get_limit(r);
+  s.seed_source = reply_fields::get_seed_source(r);
   return s;
 }
 
