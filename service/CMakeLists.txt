@@ -5,6 +5,7 @@ if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGE
   message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the constrained, kinetostatic and trajectory features (drop them from CONTIMO_SKIP_FEATURES)")
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
+                        wire/participant.cpp  # the participant and entities daemon and clients share
                         wire/plan_wire.cpp  # plan: motion spec text, Trajectory <-> Reply.plan
                         wire/kinetostatic_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
@@ -17,7 +18,7 @@ contimo_target_options(contimo_wire)
 # contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
 # Constrained IK goes to the Ipopt pool's worker processes (engine_constrained.cpp); jobs run workspace analysis
 # (jobs.cpp). Neither links Ipopt: the daemon cannot run it in-process.
-add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp core/warm_cache.cpp
+add_library(contimo_service_core STATIC core/engine.cpp core/metrics.cpp
                                         core/engine_constrained.cpp core/jobs.cpp core/engine_plan.cpp
                                         core/engine_kinetostatic.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)

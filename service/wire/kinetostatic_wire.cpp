@@ -3,27 +3,16 @@
 
 #include <cmath>
 
+#include "array_conversions.hpp"
+#include "reply_fields.hpp"
+
 namespace contimo::wire {
 namespace {
 
-template <std::size_t N>
-void put(const Vec3& v, std::array<double, N>& out) {
-  for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)] = v(i);
-}
-template <std::size_t N>
-Vec3 get(const std::array<double, N>& a) {
-  return Vec3(a[0], a[1], a[2]);
-}
-void put(const Mat3& m, std::array<double, 9>& out) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = m(r, c);
-}
-Mat3 get(const std::array<double, 9>& a) {
-  Mat3 m;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m(r, c) = a[static_cast<std::size_t>(3 * r + c)];
-  return m;
-}
+using arrays::get;
+using arrays::put;
+using arrays::vec3;
+
 bool finite(const std::array<double, 3>& a) {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
@@ -80,7 +69,7 @@ bool sample_shapes(const contimo_msgs::Request& r) { return !r.load().empty() &&
 
 KinetostaticIkRequest to_kinetostatic_ik(const contimo_msgs::Request& r) {
   KinetostaticIkRequest q;
-  q.target = Vec3(r.input()[0], r.input()[1], r.input()[2]);
+  q.target = vec3(r.input());
   q.load = to_load(r);
   q.sample_shapes = sample_shapes(r);
   return q;
@@ -88,7 +77,7 @@ KinetostaticIkRequest to_kinetostatic_ik(const contimo_msgs::Request& r) {
 
 KinetostaticFkRequest to_kinetostatic_fk(const contimo_msgs::Request& r) {
   KinetostaticFkRequest q;
-  q.actuation = Vec3(r.input()[0], r.input()[1], r.input()[2]);
+  q.actuation = vec3(r.input());
   q.load = to_load(r);
   q.sample_shapes = sample_shapes(r);
   return q;
@@ -144,12 +133,7 @@ void fill_reply(const KinetostaticResult& s, contimo_msgs::Reply& out) {
   put(s.jacobian, out.jacobian());
   out.iterations(s.iterations);
   out.residual(s.residual.position);
-  out.limit_kind(static_cast<int32_t>(s.limit.kind));
-  out.limit_chain(s.limit.chain);
-  out.limit_value(s.limit.value);
-  out.limit_lower(s.limit.lower);
-  out.limit_upper(s.limit.upper);
-  out.seed_source(static_cast<int32_t>(s.seed_source));
+  reply_fields::put_limit(s.limit, s.seed_source, out);
   contimo_msgs::KinetostaticResultMsg k;
   put(s.compliance, k.compliance());
   put(s.inverse_jacobian, k.inverse_jacobian());
@@ -185,14 +169,8 @@ KinetostaticResult to_kinetostatic_result(const contimo_msgs::Reply& r) {
   s.bending_plane = get(r.bending_plane());
   s.jacobian = get(r.jacobian());
   s.iterations = r.iterations();
-  const int32_t lk = r.limit_kind();
-  s.limit.kind = lk >= 0 && lk <= 3 ? static_cast<LimitKind>(lk) : LimitKind::none;
-  s.limit.chain = r.limit_chain();
-  s.limit.value = r.limit_value();
-  s.limit.lower = r.limit_lower();
-  s.limit.upper = r.limit_upper();
-  const int32_t ss = r.seed_source();
-  s.seed_source = ss >= 0 && ss <= 2 ? static_cast<SeedSource>(ss) : SeedSource::default_seed;
+  s.limit = reply_fields::get_limit(r);
+  s.seed_source = reply_fields::get_seed_source(r);
   s.residual.position = r.residual();
   if (r.kinetostatic().empty()) return s;
   const contimo_msgs::KinetostaticResultMsg& k = r.kinetostatic()[0];
