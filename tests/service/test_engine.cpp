@@ -2,37 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <condition_variable>
 #include <limits>
-#include <mutex>
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_service/engine.hpp"
+#include "support/recording_sink.hpp"
 
 namespace contimo::service {
 namespace {
 
+using test_support::RecordingSink;
 using wire::Code;
 
-class RecordingSink : public ReplySink {
- public:
-  void send(const Route&, contimo_msgs::Reply& reply) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    replies_.push_back(reply);
-    cv_.notify_all();
-  }
-  //! Waits (bounded) for n replies in total.
-  std::vector<contimo_msgs::Reply> wait(std::size_t n) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::seconds(5), [&] { return replies_.size() >= n; });
-    return replies_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<contimo_msgs::Reply> replies_;
-};
+//! How long a test waits for the replies it expects before it fails.
+const RecordingSink::Ms kReplyWait(5000);
 
 contimo_msgs::Request ik_request(uint64_t id, Vec3 target, const std::string& robot = "cdr") {
   contimo_msgs::Request r;
@@ -50,7 +33,7 @@ Code code(const contimo_msgs::Reply& r) { return static_cast<Code>(r.status()); 
 
 // Ping goes through the queue and a worker like ik (a fair floor for "ik vs ping"), unsolved.
 TEST(Engine, PingIsAnsweredByAWorkerLikeIk) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig cfg;
   cfg.workers = 1;
   Engine e(cfg, sink);
@@ -69,7 +52,7 @@ TEST(Engine, PingIsAnsweredByAWorkerLikeIk) {
 }
 
 TEST(Engine, IkMatchesTheInProcessSolverAndCarriesEveryField) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   e.submit(ik_request(1, cdr_target), Route());
@@ -90,7 +73,7 @@ TEST(Engine, IkMatchesTheInProcessSolverAndCarriesEveryField) {
 }
 
 TEST(Engine, InvalidRequestsAreRejectedWithAMessage) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   std::vector<contimo_msgs::Request> bad;
@@ -130,7 +113,7 @@ TEST(Engine, InvalidRequestsAreRejectedWithAMessage) {
 }
 
 TEST(Engine, OverCapacityIsOverloadedAtOnce) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig c;
   c.workers = 1;
   c.queue_capacity = 2;
@@ -150,7 +133,7 @@ TEST(Engine, OverCapacityIsOverloadedAtOnce) {
 }
 
 TEST(Engine, PastTheDeadlineIsDeadlineExceededNeverALateSuccess) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig c;
   c.workers = 1;
   c.test_solve_delay = std::chrono::milliseconds(30);
@@ -167,7 +150,7 @@ TEST(Engine, PastTheDeadlineIsDeadlineExceededNeverALateSuccess) {
 }
 
 TEST(Engine, WarmStartSeedsFromTheClientsLastSolution) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   auto first = ik_request(1, cdr_target);
@@ -199,7 +182,7 @@ TEST(Engine, WarmStartSeedsFromTheClientsLastSolution) {
 }
 
 TEST(Engine, AfterStopRequestsAreShuttingDown) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   e.stop();
@@ -210,7 +193,7 @@ TEST(Engine, AfterStopRequestsAreShuttingDown) {
 }
 
 TEST(Engine, DescribeCarriesTheDescriptionJson) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   contimo_msgs::Request r;
   r.client_id("c");

@@ -3,14 +3,12 @@
 // (one thread at a time, in ConstrainedIk's own lock).
 #include <gtest/gtest.h>
 
-#include <condition_variable>
-#include <mutex>
-
 #include "contimo/constrained_ik.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_service/engine.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
+#include "support/recording_sink.hpp"
 
 namespace contimo::service {
 namespace {
@@ -21,46 +19,8 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 }
 using Ms = std::chrono::milliseconds;
 
-struct Received {
-  contimo_msgs::Reply reply;
-  Clock::time_point at;
-};
-
-class RecordingSink : public ReplySink {
- public:
-  void send(const Route&, contimo_msgs::Reply& reply) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    got_.push_back({reply, Clock::now()});
-    cv_.notify_all();
-  }
-  //! Waits (bounded) for the first reply that satisfies `pred`.
-  template <class Pred>
-  std::optional<Received> wait_for(Pred pred, Ms timeout = Ms(10000)) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    std::optional<Received> hit;
-    cv_.wait_for(lock, timeout, [&] {
-      for (const Received& r : got_)
-        if (pred(r.reply)) {
-          hit = r;
-          return true;
-        }
-      return false;
-    });
-    return hit;
-  }
-  std::optional<Received> reply_to(uint64_t id, Ms timeout = Ms(10000)) {
-    return wait_for([&](const contimo_msgs::Reply& r) { return r.request_id() == id && r.op() != contimo_msgs::OP_JOB_FEEDBACK; }, timeout);
-  }
-  std::vector<Received> all() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return got_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<Received> got_;
-};
+using test_support::RecordingSink;
+using Received = RecordingSink::Received;
 
 EngineConfig config(int ipopt_workers = 1, bool faults = false) {
   EngineConfig c;

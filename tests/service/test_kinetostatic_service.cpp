@@ -3,10 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <condition_variable>
 #include <limits>
 #include <map>
-#include <mutex>
 
 #include "contimo/kinetostatic.hpp"
 #include "contimo/loaded_robot_model.hpp"
@@ -14,31 +12,17 @@
 #include "contimo_service/engine.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
 #include "contimo_wire/plan_wire.hpp"
+#include "support/recording_sink.hpp"
 
 namespace contimo::service {
 namespace {
 
 using ::testing::HasSubstr;
+using test_support::RecordingSink;
 using wire::Code;
 
-class RecordingSink : public ReplySink {
- public:
-  void send(const Route&, contimo_msgs::Reply& reply) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    replies_.push_back(reply);
-    cv_.notify_all();
-  }
-  std::vector<contimo_msgs::Reply> wait(std::size_t n) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::seconds(20), [&] { return replies_.size() >= n; });
-    return replies_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<contimo_msgs::Reply> replies_;
-};
+//! How long a test waits for the replies it expects before it fails (kinetostatic solves are the slow ones).
+const RecordingSink::Ms kReplyWait(20000);
 
 const Vec3 cdr_target(0.075, 0.0, -0.175);
 
@@ -201,7 +185,7 @@ TEST(KinetostaticWire, APlanRequestCarriesTheModelAndLoadIntoTheSpec) {
 }
 
 TEST(KinetostaticEngine, IkOverTheEngineEqualsTheInProcessModel) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   e.submit(kin_ik(1, cdr_target, kilogram(), "cdr", true), Route());
@@ -224,7 +208,7 @@ TEST(KinetostaticEngine, IkOverTheEngineEqualsTheInProcessModel) {
 }
 
 TEST(KinetostaticEngine, WarmStartFromTheClientCacheConvergesInFewerIterations) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig cfg;
   cfg.workers = 1;  // in order: the second request sees the first one's cache entry
   Engine e(cfg, sink);
@@ -272,7 +256,7 @@ TEST(KinetostaticEngine, WarmStartFromTheClientCacheConvergesInFewerIterations) 
 // One KinetostaticModel per robot serves every worker (it is immutable): concurrent solves give the same bits as
 // sequential in-process ones (a TSan build of this test checks the sharing too).
 TEST(KinetostaticEngine, WorkersShareOneModelAndAgreeWithSequentialSolves) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig cfg;
   cfg.workers = 4;
   Engine e(cfg, sink);
@@ -294,7 +278,7 @@ TEST(KinetostaticEngine, WorkersShareOneModelAndAgreeWithSequentialSolves) {
 }
 
 TEST(KinetostaticEngine, PlanarAndBadLoadsAreInvalidRequestsAndTheEngineKeepsServing) {
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   Engine e(EngineConfig{}, sink);
   e.start();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -330,7 +314,7 @@ TEST(KinetostaticEngine, APlanUnderAPayloadEqualsTheInProcessLoadedPlanner) {
       "segments": [{"line": {"from": [0.05, 0, -0.2], "to": [0.08, 0.02, -0.19]}}]})";
   const std::string loaded_text = R"({"v_max": 0.05, "a_max": 0.2, "model": "kinetostatic",
       "load": {"force": [0, 0, -9.81]}, "segments": [{"line": {"from": [0.05, 0, -0.2], "to": [0.08, 0.02, -0.19]}}]})";
-  RecordingSink sink;
+  RecordingSink sink(kReplyWait);
   EngineConfig cfg;
   cfg.workers = 1;
   Engine e(cfg, sink);

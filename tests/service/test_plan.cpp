@@ -2,37 +2,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <condition_variable>
-#include <mutex>
-
 #include "contimo/robot_registry.hpp"
 #include "contimo/trajectory.hpp"
 #include "contimo_service/engine.hpp"
 #include "contimo_wire/plan_wire.hpp"
+#include "support/recording_sink.hpp"
 
 namespace contimo::service {
 namespace {
 
+using test_support::RecordingSink;
 using wire::Code;
-
-class RecordingSink : public ReplySink {
- public:
-  void send(const Route&, contimo_msgs::Reply& reply) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    replies_.push_back(reply);
-    cv_.notify_all();
-  }
-  std::vector<contimo_msgs::Reply> wait(std::size_t n) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::seconds(10), [&] { return replies_.size() >= n; });
-    return replies_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::vector<contimo_msgs::Reply> replies_;
-};
 
 contimo_msgs::Request plan_request(uint64_t id, const std::string& robot, const std::string& spec) {
   contimo_msgs::Request r;
