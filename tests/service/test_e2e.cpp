@@ -2,11 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <thread>
 #include <dirent.h>
 #include <set>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <thread>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -20,6 +18,7 @@
 #include "contimo_client/client.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
+#include "support/daemon.hpp"
 
 // ASan: Fast DDS 2.9.1's RTPSReader destructor frees with the wrong size (new-delete-type-mismatch inside
 // libfastrtps on every delete_datareader): that one check is off in the test processes; all others stay on.
@@ -31,61 +30,15 @@ using namespace contimo;
 using client::Code;
 using Clock = std::chrono::steady_clock;
 
-//! A child process, killed (SIGKILL) at the end of the test if still running.
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  pid_t pid() const { return pid_; }
-  void signal(int s) { kill(pid_, s); }
-  //! Exit status, or -1 if still running after the timeout (then it is left to the destructor).
-  int wait(std::chrono::milliseconds timeout) {
-    const auto end = Clock::now() + timeout;
-    for (;;) {
-      int st = 0;
-      const pid_t r = waitpid(pid_, &st, WNOHANG);
-      if (r == pid_) {
-        pid_ = -1;
-        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      }
-      if (Clock::now() > end) return -1;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  }
+using test_support::client_options;
+using test_support::Process;
 
- private:
-  pid_t pid_ = -1;
-};
+//! 10..159: clear of older fixed test domains (the other e2e executables use 160..229).
+int test_domain() { return test_support::test_domain(10, 150); }
 
 std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);  // the daemon child (see __asan_default_options)
-  std::vector<std::string> a = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "warn"};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+  return test_support::contimod_args(domain, "warn", std::move(extra));
 }
-
-//! A DDS domain of this test process: other test runs (other build folders, CI) share the machine, and a fixed
-//! domain would let their daemons answer ours. ctest runs each test in its own process.
-int test_domain() {
-  static const int d = 10 + static_cast<int>(getpid() % 150);  // 10..159: clear of older fixed test domains
-  return d;
-}
-
-client::ClientOptions on(int domain) { return client::ClientOptions{domain, "", ""}; }
 
 std::set<std::string> shm_files() {
   std::set<std::string> s;
@@ -103,7 +56,7 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 TEST(ServiceE2E, SeveralClientProcessesGetOnlyTheirOwnCorrectReplies) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain));
-  client::Client probe(on(domain));
+  client::Client probe(client_options(domain));
   ASSERT_TRUE(probe.wait_for_service(client::Millis(10000)));
   std::vector<std::unique_ptr<Process>> clients;
   for (int i = 0; i < 3; ++i)
@@ -167,7 +120,7 @@ class ReplyTopicSpy {
 TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain));
-  client::Client a(on(domain)), b(on(domain));
+  client::Client a(client_options(domain)), b(client_options(domain));
   ASSERT_TRUE(a.wait_for_service(client::Millis(10000)));
   ASSERT_TRUE(b.wait_for_service(client::Millis(10000)));
   ReplyTopicSpy spy(domain, b.client_id());
@@ -194,7 +147,7 @@ TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
 TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<contimo_msgs::Request> bad(6);
@@ -224,7 +177,7 @@ TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
 TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   {
     Process flood({CHECK_CLIENT_PATH, "--domain", std::to_string(domain), "--count", "1000000", "--flood"});
@@ -254,7 +207,7 @@ TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory)
   {
     Process daemon(daemon_args(domain));
     {
-      client::Client c(on(domain));
+      client::Client c(client_options(domain));
       ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
       ASSERT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
       // Requests in flight when the signal comes are answered (solved or shutting_down), not dropped.
@@ -278,7 +231,7 @@ TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory)
 
 TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
   const int domain = test_domain();
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   {
     Process daemon(daemon_args(domain));
     ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -296,7 +249,7 @@ TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
 TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--workers", "1", "--queue", "4", "--test-solve-delay-us", "20000"}));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   std::vector<std::future<client::Result>> burst;
   client::CallOptions call;
@@ -319,10 +272,10 @@ TEST(ServiceE2E, ALateJoiningReaderGetsTheStatusAtOnce) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain));
   {
-    client::Client c(on(domain));
+    client::Client c(client_options(domain));
     ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   }
-  client::Client late(on(domain));
+  client::Client late(client_options(domain));
   const auto t0 = Clock::now();
   auto st = late.status(client::Millis(5000));
   ASSERT_EQ(st.size(), 1u);

@@ -6,13 +6,12 @@
 #include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/job_wire.hpp"
+#include "support/daemon.hpp"
 
 extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
 
@@ -23,57 +22,16 @@ using client::Code;
 using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::milliseconds;
 
-//! A child process, killed (SIGKILL) at the end of the test if still running (as in test_e2e.cpp).
-class Process {
- public:
-  explicit Process(std::vector<std::string> args) {
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool running() { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
-  void signal(int s) { kill(pid_, s); }
-  int wait(Ms timeout) {
-    const auto end = Clock::now() + timeout;
-    for (;;) {
-      int st = 0;
-      if (waitpid(pid_, &st, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-      }
-      if (Clock::now() > end) return -1;
-      std::this_thread::sleep_for(Ms(5));
-    }
-  }
+using test_support::client_options;
+using test_support::Process;
 
- private:
-  pid_t pid_ = -1;
-};
+int test_domain() { return test_support::test_domain(160, 70); }  // 160..229: clear of test_e2e's 10..159
 
-int test_domain() {
-  static const int d = 160 + static_cast<int>(getpid() % 70);  // 160..229: clear of test_e2e's 10..159
-  return d;
-}
-
+//! handle_segv=0 as well: under ASan an injected "crash" would be caught by ASan and become exit 1; the pool
+//! must see the Ipopt worker die by the signal, as in a plain build.
 std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0:handle_segv=0", 0);
-  std::vector<std::string> a = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "error"};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+  return test_support::contimod_args(domain, "error", std::move(extra), "new_delete_type_mismatch=0:handle_segv=0");
 }
-
-client::ClientOptions on(int domain) { return client::ClientOptions{domain, "", ""}; }
 
 client::Result constrained(client::Client& c, const std::string& fault, Ms deadline = Ms(1000)) {
   contimo_msgs::Request r;
@@ -105,7 +63,7 @@ uint64_t restarts_on_status(client::Client& c, uint64_t at_least) {
 TEST(ConstrainedE2E, ConcurrentConstrainedRequestsFromTwoClientProcessesAllSucceed) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--ipopt-workers", "2"}));
-  client::Client probe(on(domain));
+  client::Client probe(client_options(domain));
   ASSERT_TRUE(probe.wait_for_service(Ms(10000)));
   std::vector<std::unique_ptr<Process>> clients;
   for (int i = 0; i < 3; ++i)
@@ -121,7 +79,7 @@ TEST(ConstrainedE2E, ConcurrentConstrainedRequestsFromTwoClientProcessesAllSucce
 TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheRestart) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--ipopt-workers", "1", "--allow-fault-injection"}));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   ASSERT_EQ(constrained(c, "").code, Code::nearest_feasible);
   struct Case {
@@ -143,7 +101,7 @@ TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheR
 TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // Completed: planar, coarse, through the library's whole-job helper.
   WorkspaceRequest planar;
@@ -159,7 +117,7 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   EXPECT_EQ(done.workspace->inside, want.inside);
   EXPECT_GT(progress_calls, 0);
   // Collectable again later by id, from another client.
-  client::Client other(on(domain));
+  client::Client other(client_options(domain));
   ASSERT_TRUE(other.wait_for_service(Ms(10000)));
   const client::Result again = other.job_result(done.job_id);
   ASSERT_EQ(again.code, Code::ok) << again.message;
@@ -214,15 +172,8 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   EXPECT_EQ(st[0].ipopt_workers(), 0);
 }
 
-std::string run(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    pclose(p);
-  }
-  return out;
-}
+//! A command's stdout (its exit status is not compared here).
+std::string run(const std::string& cmd) { return test_support::run_command(cmd).out; }
 
 // Times differ between runs; everything else must match.
 nlohmann::json without_times(nlohmann::json j) {
@@ -238,7 +189,7 @@ nlohmann::json without_times(nlohmann::json j) {
 TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--ipopt-workers", "1"}));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const std::string cli = std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) + " --timeout 10 ";
   for (const std::string args : {"ik --robot cdr --position 0.4,0,-0.175 --constrained always --json",
@@ -256,7 +207,7 @@ TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
 TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
   const int domain = test_domain();
   Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
-  client::Client c(on(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   Process cli({"/bin/sh", "-c",
                "exec " + std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) +

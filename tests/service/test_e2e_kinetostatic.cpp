@@ -2,17 +2,13 @@
 // and the `contimo` CLI over the daemon, compared with the in-process model and `contimo --local`.
 #include <gtest/gtest.h>
 
-#include <csignal>
-#include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
 
 #include "contimo/kinetostatic.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
+#include "support/daemon.hpp"
 
 // ASan: Fast DDS 2.9.1 frees with the wrong size in delete_datareader (see test_e2e.cpp).
 extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
@@ -22,49 +18,15 @@ namespace {
 using namespace contimo;
 using client::Code;
 
-//! contimod in a child process, killed at the end of the test.
-class Daemon {
- public:
-  explicit Daemon(int domain) {
-    setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);
-    const std::string d = std::to_string(domain);
-    pid_ = fork();
-    if (pid_ == 0) {
-      execl(CONTIMOD_PATH, CONTIMOD_PATH, "--domain", d.c_str(), "--log-level", "warn", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-  }
-  ~Daemon() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
+using test_support::client_options;
+using test_support::CommandOutput;
+using test_support::Process;
 
- private:
-  pid_t pid_ = -1;
-};
-
-//! A domain of this test process (ctest runs each test in its own process), clear of test_e2e's 10..159.
-int test_domain() { return 160 + static_cast<int>(getpid() % 60); }
-
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
+int test_domain() { return test_support::test_domain(160, 60); }  // 160..219: clear of test_e2e's 10..159
 
 //! Runs the contimo CLI with these arguments; stdout and the exit status.
-CliRun contimo_cli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(CONTIMO_CLI_PATH) + " " + args + " 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+CommandOutput contimo_cli(const std::string& args) {
+  return test_support::run_command(std::string(CONTIMO_CLI_PATH) + " " + args + " 2>/dev/null");
 }
 
 //! The JSON a CLI run printed, without the solve time (measured where it ran, so it differs).
@@ -78,8 +40,8 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  client::Client c(client::ClientOptions{domain, "", ""});
+  Process daemon(test_support::contimod_args(domain, "warn"));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   const KinetostaticModel model(RobotRegistry::load_directory(default_robot_dir()).find("cdr")->description());
   KinetostaticIkRequest q;
@@ -119,11 +81,8 @@ TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient)
 
 TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  {
-    client::Client c(client::ClientOptions{domain, "", ""});
-    ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
-  }
+  Process daemon(test_support::contimod_args(domain, "warn"));
+  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(10000)));
   const std::string remote = "--domain " + std::to_string(domain) + " --timeout 10 ";
   const std::string cases[] = {
       "ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic --load 0,0,-9.81 --moment 0,0.1,0 --json",
@@ -135,8 +94,8 @@ TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
       "plan --robot planar --line 0,0,0:0.01,0,0 --model kinetostatic --json",  // refused: CDR only
   };
   for (const std::string& args : cases) {
-    const CliRun local = contimo_cli("--local " + args);
-    const CliRun dds = contimo_cli(remote + args);
+    const CommandOutput local = contimo_cli("--local " + args);
+    const CommandOutput dds = contimo_cli(remote + args);
     ASSERT_FALSE(local.out.empty()) << args;
     ASSERT_FALSE(dds.out.empty()) << args;
     EXPECT_EQ(dds.status, local.status) << args;
@@ -144,7 +103,7 @@ TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
   }
   // Text output too (the solve time line aside).
   const std::string text = "ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic --load 0,0,-9.81";
-  const CliRun local = contimo_cli("--local " + text), dds = contimo_cli(remote + text);
+  const CommandOutput local = contimo_cli("--local " + text), dds = contimo_cli(remote + text);
   EXPECT_EQ(local.status, 0);
   EXPECT_EQ(dds.out.substr(0, dds.out.find("  solver")), local.out.substr(0, local.out.find("  solver")));
   // An unknown robot is the same error, exit 3.

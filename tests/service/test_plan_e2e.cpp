@@ -8,13 +8,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/plan_wire.hpp"
+#include "support/daemon.hpp"
 
 extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }  // see test_e2e.cpp
 
@@ -24,60 +23,20 @@ using namespace contimo;
 using client::Code;
 using Clock = std::chrono::steady_clock;
 
-//! The daemon as a child process, killed at the end of the test if still running.
-class Daemon {
- public:
-  explicit Daemon(int domain, std::vector<std::string> extra = {}) {
-    setenv("ASAN_OPTIONS", "new_delete_type_mismatch=0", 0);
-    std::vector<std::string> args = {CONTIMOD_PATH, "--domain", std::to_string(domain), "--log-level", "warn",
-                                     "--stats-s", "0"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-  }
-  ~Daemon() {
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-  }
-  bool alive() const { return waitpid(pid_, nullptr, WNOHANG) == 0; }
-  //! Resident memory [MB] from /proc (0 if unreadable).
-  double rss_mb() const {
-    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
-    std::string line;
-    while (std::getline(in, line))
-      if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-    return 0.0;
-  }
+using test_support::client_options;
+using test_support::CommandOutput;
+using test_support::Process;
 
- private:
-  pid_t pid_ = -1;
-};
+//! contimod without its periodic stats log line.
+std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
+  extra.insert(extra.begin(), {"--stats-s", "0"});
+  return test_support::contimod_args(domain, "warn", std::move(extra));
+}
 
-int test_domain() { return 160 + static_cast<int>(getpid() % 60); }  // 160..219: clear of test_e2e's 10..159
-
-struct Output {
-  int status = -1;
-  std::string out;
-};
+int test_domain() { return test_support::test_domain(160, 60); }  // 160..219: clear of test_e2e's 10..159
 
 //! Runs a shell command line, its stdout captured (stderr goes to the test log).
-Output run(const std::string& command) {
-  Output r;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return r;
-  char buf[65536];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+CommandOutput run(const std::string& command) { return test_support::run_command(command); }
 
 std::string cli(int domain) { return std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) + " --timeout 20"; }
 std::string pnp(int domain) {
@@ -91,15 +50,10 @@ nlohmann::json without_timing(const std::string& text) {
   return j;
 }
 
-void wait_for(int domain) {
-  client::Client probe(client::ClientOptions{domain, "", ""});
-  ASSERT_TRUE(probe.wait_for_service(client::Millis(15000)));
-}
-
 TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  wait_for(domain);
+  Process daemon(daemon_args(domain));
+  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
   const std::string svg_dds = "plan_e2e_dds.svg", svg_local = "plan_e2e_local.svg";
   const std::vector<std::string> commands = {
       "plan --robot planar --circle 0,0,0.05 --v-max 0.05 --a-max 0.25 --json",
@@ -111,8 +65,8 @@ TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
       "plan --robot cdr --line 0,0,-0.2:0.01,0,-0.2 --v-max -1 --json",          // refused: invalid spec
   };
   for (const std::string& c : commands) {
-    const Output local = run(std::string(CONTIMO_CLI_PATH) + " --local " + c);
-    const Output dds = run(cli(domain) + " " + c);
+    const CommandOutput local = run(std::string(CONTIMO_CLI_PATH) + " --local " + c);
+    const CommandOutput dds = run(cli(domain) + " " + c);
     EXPECT_EQ(dds.status, local.status) << c;
     EXPECT_EQ(dds.out, local.out) << c;
     EXPECT_FALSE(local.out.empty()) << c;
@@ -127,18 +81,18 @@ TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
   EXPECT_GT(sa.str().size(), 1000u);
   EXPECT_EQ(sa.str(), sb.str());
   // An unknown robot is the same error as --local gives (exit 3).
-  const Output unknown = run(cli(domain) + " plan --robot scara --line 0,0,0:0,0,0.01 2>&1");
+  const CommandOutput unknown = run(cli(domain) + " plan --robot scara --line 0,0,0:0,0,0.01 2>&1");
   EXPECT_EQ(unknown.status, 3);
   EXPECT_THAT(unknown.out, ::testing::HasSubstr("unknown robot 'scara'"));
-  EXPECT_TRUE(daemon.alive());
+  EXPECT_TRUE(daemon.running());
 }
 
 TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  wait_for(domain);
-  const Output local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
-  const Output dds = run(pnp(domain) + " --json");
+  Process daemon(daemon_args(domain));
+  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
+  const CommandOutput local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
+  const CommandOutput dds = run(pnp(domain) + " --json");
   ASSERT_EQ(local.status, 0) << local.out;
   ASSERT_EQ(dds.status, 0) << dds.out;
   const nlohmann::json want = without_timing(local.out), got = without_timing(dds.out);
@@ -146,31 +100,31 @@ TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
   EXPECT_EQ(got["refused"], 1);  // the example's deliberately unreachable job
   EXPECT_GT(got["cycle_time"].get<double>(), 1.0);
   // The text report says the same, apart from the "answered [ms]" column.
-  const Output text = run(pnp(domain));
+  const CommandOutput text = run(pnp(domain));
   EXPECT_THAT(text.out, ::testing::HasSubstr("1 refused"));
   EXPECT_THAT(text.out, ::testing::HasSubstr("refused: actuation_limit at sample"));
 }
 
 TEST(PlanE2E, TwoSchedulersAndAnIkClientAtOnceAgainstOneDaemon) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  wait_for(domain);
+  Process daemon(daemon_args(domain));
+  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
   const nlohmann::json want = without_timing(run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS).out);
   // Both schedulers with every job in flight at once, while a checking ik/fk client runs beside them.
   const std::string check = std::string(CHECK_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --count 300";
-  Output checked;
-  std::vector<Output> schedules(2);
+  CommandOutput checked;
+  std::vector<CommandOutput> schedules(2);
   std::vector<std::thread> threads;
   threads.emplace_back([&] { checked = run(check + " 2>&1"); });
   for (auto& s : schedules) threads.emplace_back([&s, domain] { s = run(pnp(domain) + " --json --in-flight 6"); });
   for (auto& t : threads) t.join();
-  for (const Output& s : schedules) {
+  for (const CommandOutput& s : schedules) {
     ASSERT_EQ(s.status, 0) << s.out;
     EXPECT_EQ(without_timing(s.out), want);
   }
   EXPECT_EQ(checked.status, 0) << checked.out;
   EXPECT_THAT(checked.out, ::testing::HasSubstr("wrong 0, lost 0, misrouted 0"));
-  EXPECT_TRUE(daemon.alive());
+  EXPECT_TRUE(daemon.running());
 }
 
 // A motion of `samples` samples at 20 ms: a zero-length move that dwells (same pose, full-size reply).
@@ -184,8 +138,8 @@ std::string dwell_spec(double dwell_s) {
 
 TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  client::Client c(client::ClientOptions{domain, "", ""});
+  Process daemon(daemon_args(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
   client::CallOptions o;
   o.timeout = client::Millis(20000);
@@ -229,17 +183,17 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   std::printf("plan reply of %zu samples: %zu bytes, round trip %.2f ms (planning in the daemon %.2f ms)\n",
               client::trajectory_of(r500).samples.size(), wire::plan_reply_size(client::trajectory_of(r500).samples.size()),
               r500.round_trip_us / 1000.0, r500.reply->solve_time_us() / 1000.0);
-  EXPECT_TRUE(daemon.alive());
+  EXPECT_TRUE(daemon.running());
 }
 
 TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
   const int domain = test_domain();
-  Daemon daemon(domain, {"--max-plan-samples", "80"});
-  wait_for(domain);
+  Process daemon(daemon_args(domain, {"--max-plan-samples", "80"}));
+  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
   const std::string pnp_args = " plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4 --json";
-  const Output fits = run(cli(domain) + pnp_args);  // 72 samples
+  const CommandOutput fits = run(cli(domain) + pnp_args);  // 72 samples
   EXPECT_EQ(fits.status, 0) << fits.out;
-  const Output over = run(cli(domain) + pnp_args + " --cycle 0.01");  // 143 samples
+  const CommandOutput over = run(cli(domain) + pnp_args + " --cycle 0.01");  // 143 samples
   EXPECT_EQ(over.status, 1);
   const nlohmann::json j = nlohmann::json::parse(over.out);
   EXPECT_EQ(j["status"], "invalid_request");
@@ -251,8 +205,8 @@ TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
 // client collects N largest plans one after another (its reply writer keeps up to 512 of them).
 TEST(PlanE2E, DISABLED_DaemonMemoryUnderManyLargestPlans) {
   const int domain = test_domain();
-  Daemon daemon(domain);
-  client::Client c(client::ClientOptions{domain, "", ""});
+  Process daemon(daemon_args(domain));
+  client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
   client::CallOptions o;
   o.timeout = client::Millis(20000);
@@ -284,15 +238,15 @@ TEST(PlanE2E, TheLargestReplyCrossesUdpAloneToo) {
   std::ofstream(profile) << udp;
   std::ofstream(spec) << dwell_spec(99.97);
   const int domain = test_domain();
-  Daemon daemon(domain, {"--profile", profile});
+  Process daemon(daemon_args(domain, {"--profile", profile}));
   const std::string args = " plan --robot cdr --spec " + spec + " --json";
-  const Output local = run(std::string(CONTIMO_CLI_PATH) + " --local" + args);
-  const Output dds = run(cli(domain) + " --profile " + profile + args);
+  const CommandOutput local = run(std::string(CONTIMO_CLI_PATH) + " --local" + args);
+  const CommandOutput dds = run(cli(domain) + " --profile " + profile + args);
   ASSERT_EQ(local.status, 0);
   EXPECT_EQ(dds.status, 0);
   EXPECT_EQ(nlohmann::json::parse(local.out)["samples"].size(), 5000u);
   EXPECT_TRUE(dds.out == local.out) << "the UDP-only reply differs (" << dds.out.size() << " vs " << local.out.size() << " bytes)";
-  EXPECT_TRUE(daemon.alive());
+  EXPECT_TRUE(daemon.running());
 }
 
 }  // namespace
