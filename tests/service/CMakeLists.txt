@@ -1,4 +1,6 @@
 # Service tests: the request path with a fake transport, and real processes over DDS on loopback.
+# support/ holds their shared helpers, header-only, included as "support/...": the engine tests' RecordingSink,
+# and for the e2e tests the child processes and contimod on a domain of the test's own (CONTIMOD_PATH).
 add_executable(test_service_engine test_engine.cpp)
 target_link_libraries(test_service_engine PRIVATE contimo_service_core GTest::gtest_main)
 contimo_target_options(test_service_engine)
