@@ -2,14 +2,15 @@
 //! Child processes for the end-to-end tests: contimod, client processes and CLI runs are real executables,
 //! so the tests start them as children (and never leave one behind) or run them as shell commands.
 
+#include <chrono>
 #include <csignal>
+#include <cstddef>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <chrono>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,10 +21,10 @@ namespace contimo::test_support {
 //! so that a failed assertion never leaves a daemon serving on the test's domain.
 class Process {
  public:
-  explicit Process(std::vector<std::string> args) : args_(std::move(args)) {
+  explicit Process(std::vector<std::string> args) {
     // argv is built before fork: the test process has DDS threads, and the child may only exec or _exit.
     std::vector<char*> argv;
-    for (auto& a : args_) argv.push_back(a.data());
+    for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
@@ -77,7 +78,6 @@ class Process {
     return true;
   }
 
-  std::vector<std::string> args_;
   pid_t pid_ = -1;
   int status_ = -1;
 };
