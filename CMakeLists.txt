@@ -7,6 +7,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# RelWithDebInfo at -O3, not CMake's -O2: the Eigen-heavy kinetostatic solver is 4x faster at -O3 (GCC 12, cold IK
+# 4.9 -> 1.2 ms CPU in contimo_kinetostatic_bench), and the debug info stays for backtraces from the field. Only
+# CMake's untouched default is replaced; a value given with -D stands.
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG" CACHE STRING "Flags for RelWithDebInfo builds" FORCE)
+endif()
 
 option(CONTIMO_WERROR "Treat compiler warnings as errors" OFF)
 option(CONTIMO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
