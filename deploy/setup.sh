@@ -15,12 +15,15 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
 build=${CONTIMO_BUILD_DIR:-$root/build}
 cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+# Sanitizer builds at -O1 (what the sanitizers' own docs advise): they check the same code, compile much faster
+# than the default -O3 and keep stack traces exact.
+sanitizer_flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG")
 action=build
 
 for arg in "$@"; do
   case "$arg" in
-    --sanitize) build=${CONTIMO_BUILD_DIR:-$root/build-asan}; cmake_args+=(-DCONTIMO_SANITIZE=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
-    --tsan) build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF) ;;
+    --sanitize) build=${CONTIMO_BUILD_DIR:-$root/build-asan}; cmake_args+=(-DCONTIMO_SANITIZE=ON -DCONTIMO_BUILD_BENCHMARKS=OFF "${sanitizer_flags[@]}") ;;
+    --tsan) build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF "${sanitizer_flags[@]}") ;;
     --werror) cmake_args+=(-DCONTIMO_WERROR=ON) ;;
     --no-service) cmake_args+=(-DCONTIMO_BUILD_SERVICE=OFF) ;;
     build|demo|test|bench) action=$arg ;;

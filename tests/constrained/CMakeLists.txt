@@ -22,8 +22,10 @@ add_dependencies(contimo_ipopt_pool_tests contimo-ipopt-worker)
 contimo_target_options(contimo_ipopt_pool_tests)
 # Under ASan an injected SIGSEGV would be caught by ASan's handler and turned into exit status 1; the pool must
 # see the worker die by the signal, as it does in a plain build (handle_segv=0 is ignored without ASan).
+# RUN_SERIAL: each test runs 2-6 worker processes; beside another such test under ASan (where MUMPS's work arrays
+# are fresh mmaps, ~0.5 s per solve) their solves on 2 cores missed the tests' deadlines.
 gtest_discover_tests(contimo_ipopt_pool_tests DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "constrained" ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
+                     PROPERTIES LABELS "constrained" RUN_SERIAL TRUE ENVIRONMENT "ASAN_OPTIONS=handle_segv=0")
 
 if(CONTIMO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -59,7 +59,9 @@ TEST(IpoptPool, ConcurrentSolvesFromSeveralThreadsAllSucceedAndMatchSequentialOn
     clients.emplace_back([&, t] {
       for (std::size_t k = 0; k < js.size(); ++k) {
         const std::size_t i = (k + static_cast<std::size_t>(3 * t)) % js.size();
-        const PoolReply r = pool.solve(js[i].robot, request(js[i].target), in(10000ms));
+        // A generous deadline: this test is about concurrency, not speed (under ASan a solve takes ~0.5 s and
+        // each request may queue behind others); a worker that hangs still fails it (restart, not ok).
+        const PoolReply r = pool.solve(js[i].robot, request(js[i].target), in(30000ms));
         ++total;
         good += r.status == PoolStatus::ok && r.result.solution.actuation == expected[i];
       }
