@@ -1,8 +1,8 @@
 #pragma once
 //! Process-wide tuning for a process whose work is Ipopt solves: the pool's worker (contimo-ipopt-worker) and the
-//! constrained benchmark. Measured on a tiny NLP (2 variables, 1 constraint, 7.5 iterations) on the 2-core VM:
-//! 11.8 ms per solve untuned, 7.3 ms with Ipopt's timing clock replaced, 5.2 ms with the malloc settings as well;
-//! what remains is MUMPS's own per-call cost (solver/constrained/README.md, "Performance").
+//! constrained benchmark. `contimo_constrained_bench --benchmark_min_time=2` on the quiet 2-core VM, tuned vs
+//! untuned in one run: tiny NLP (2 variables, 1 constraint) p50 5.9 vs 18.0 ms, CDR warm 7.2 vs 19.3 ms; what
+//! remains is MUMPS's own per-call cost (solver/constrained/README.md, "Measured figures").
 //!
 //! What it changes, and why it is only for such processes:
 //! - Ipopt 3.11 times every sub-step of every iteration with getrusage() (Ipopt::CpuTime, Ipopt::SysTime; there is
