@@ -1,9 +1,11 @@
-# contimo_service_core: the request path without DDS entities (unit-tested with a fake transport).
-# Constrained IK goes to the Ipopt pool's worker processes (engine_constrained.cpp); jobs run workspace analysis
-# (jobs.cpp). Neither links Ipopt: the daemon cannot run it in-process.
-add_library(contimo_service_core STATIC core/engine.cpp core/lane.cpp core/metrics.cpp
-                                        core/engine_constrained.cpp core/jobs.cpp core/engine_plan.cpp
-                                        core/engine_kinetostatic.cpp)
+# contimo_service_core: the request path without DDS entities (unit-tested with a fake transport): the engine,
+# its lanes and one handler per operation (core/handlers/). Constrained IK goes to the Ipopt pool's worker
+# processes (handlers/constrained.cpp); jobs run on threads of their own (jobs.cpp). Neither links Ipopt: the
+# daemon cannot run it in-process.
+add_library(contimo_service_core STATIC
+  core/engine.cpp core/lane.cpp core/metrics.cpp core/robot_set.cpp core/jobs.cpp
+  core/handlers/handler_table.cpp core/handlers/ping.cpp core/handlers/describe.cpp core/handlers/kinematics.cpp
+  core/handlers/kinetostatic.cpp core/handlers/constrained.cpp core/handlers/plan.cpp core/handlers/jobs.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace
                                            PRIVATE nlohmann_json::nlohmann_json)

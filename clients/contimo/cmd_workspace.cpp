@@ -83,7 +83,7 @@ int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOpt
       std::fprintf(stderr, "contimo: workspace cancelled (Ctrl-C)\n");
       return 130;
     }
-    if (w.outcome != WorkspaceOutcome::completed) throw std::runtime_error("workspace: " + w.message);
+    if (w.status != Status::ok) throw std::runtime_error("workspace: " + w.message);
     results.push_back(std::move(w));
   }
   const WorkspaceResult& w = results.front();

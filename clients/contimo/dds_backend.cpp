@@ -48,7 +48,7 @@ class DdsBackend final : public Backend {
     }
     if (job.state == contimo_msgs::JOB_COMPLETED && job.workspace) return std::move(*job.workspace);
     WorkspaceResult w;
-    w.outcome = job.state == contimo_msgs::JOB_CANCELLED ? WorkspaceOutcome::cancelled : WorkspaceOutcome::invalid_request;
+    w.status = job.state == contimo_msgs::JOB_CANCELLED ? Status::cancelled : Status::invalid_request;
     w.message = std::string("the daemon's job ") + wire::job_state_name(job.state) +
                 (job.message.empty() ? "" : ": " + job.message);
     return w;

@@ -72,7 +72,7 @@ void to_msg(const WorkspaceResult& in, contimo_msgs::WorkspaceResultMsg& out) {
 
 std::optional<WorkspaceResult> from_msg(const contimo_msgs::WorkspaceResultMsg& in) {
   WorkspaceResult w;
-  w.outcome = WorkspaceOutcome::completed;
+  w.status = Status::ok;
   w.robot = in.robot_type() == static_cast<int32_t>(RobotType::planar) ? RobotType::planar : RobotType::cdr;
   w.resolution = in.resolution();
   w.phi = in.phi();

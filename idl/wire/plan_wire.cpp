@@ -25,7 +25,7 @@ void fill_plan_request(const std::string& robot, const std::string& motion_spec_
 }
 
 void fill_plan_reply(const Trajectory& t, contimo_msgs::Reply& out) {
-  out.status(static_cast<int32_t>(to_code(t.status)));
+  out.status(static_cast<int32_t>(t.status));
   out.message(t.message);
   contimo_msgs::PlanResult p;
   p.duration(t.duration);

@@ -25,23 +25,6 @@ using arrays::vec3;
 
 }  // namespace
 
-const char* to_string(Code c) {
-  switch (c) {
-    case Code::ok: return "ok";
-    case Code::unreachable: return "unreachable";
-    case Code::limit_violation: return "limit_violation";
-    case Code::not_converged: return "not_converged";
-    case Code::invalid_request: return "invalid_request";
-    case Code::nearest_feasible: return "nearest_feasible";
-    case Code::singular: return "singular";
-    case Code::overloaded: return "overloaded";
-    case Code::deadline_exceeded: return "deadline_exceeded";
-    case Code::shutting_down: return "shutting_down";
-    case Code::internal: return "internal";
-    case Code::timeout: return "timeout";
-  }
-  return "unknown";
-}
 
 int code_index(int32_t code) {
   for (int i = 0; i < code_count; ++i)

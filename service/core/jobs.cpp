@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "contimo_service/caller.hpp"
+#include "contimo_service/robot_set.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/wire.hpp"
 
@@ -33,28 +34,19 @@ struct JobManager::Job {
 
 namespace {
 
-contimo_msgs::Reply job_reply(int32_t code, std::string message) {
-  contimo_msgs::Reply r;
-  r.status(code);
+void set(contimo_msgs::Reply& r, wire::Code code, std::string message) {
+  r.status(static_cast<int32_t>(code));
   r.message(std::move(message));
-  return r;
 }
 
-double seconds(JobManager::Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 }  // namespace
 
-JobManager::JobManager(JobConfig config, const RobotRegistry& robots, Finish finish, Send send)
-    : config_(config), robots_(robots), finish_(std::move(finish)), send_(std::move(send)),
-      ids_(std::random_device{}()) {}
+JobManager::JobManager(JobConfig config, Send send)
+    : config_(config), send_(std::move(send)), ids_(std::random_device{}()) {}
 
 JobManager::~JobManager() { stop(); }
-
-void JobManager::refuse(const contimo_msgs::Request& request, const Route& route, Clock::time_point received,
-                        int32_t code, std::string message) {
-  contimo_msgs::Reply r = job_reply(code, std::move(message));
-  finish_(request, route, received, r);
-}
 
 std::shared_ptr<JobManager::Job> JobManager::find(std::uint64_t id) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -71,30 +63,30 @@ void JobManager::describe(const Job& job, contimo_msgs::JobReply& out, bool with
   if (with_result && job.state == contimo_msgs::JOB_COMPLETED) out.workspace({job.result});
 }
 
-void JobManager::submit(const contimo_msgs::Request& request, const Route& route, Clock::time_point received) {
-  const auto code = [](wire::Code c) { return static_cast<int32_t>(c); };
+void JobManager::submit(const Work& work, contimo_msgs::Reply& r) {
+  const contimo_msgs::Request& request = work.request;
   if (request.op() == contimo_msgs::OP_JOB_START) {
-    start(request, route, received);
+    start(work, r);
     return;
   }
   expire();
   std::shared_ptr<Job> job = find(request.job_id());
   const char* op = wire::to_string(request.op());
   if (!job) {
-    refuse(request, route, received, code(wire::Code::invalid_request),
-           std::string(op) + ": unknown or expired job id " + std::to_string(request.job_id()) +
+    set(r, wire::Code::invalid_request,
+        std::string(op) + ": unknown or expired job id " + std::to_string(request.job_id()) +
                " (finished jobs are kept " + std::to_string(config_.ttl.count() / 1000) + " s)");
     return;
   }
   if (request.op() == contimo_msgs::OP_JOB_CANCEL) {
-    if (job->participant != participant_hex(route.writer_guid().guidPrefix)) {
-      refuse(request, route, received, code(wire::Code::invalid_request),
-             "job_cancel: only the client that started job " + std::to_string(request.job_id()) + " may cancel it");
+    if (job->participant != participant_hex(work.route.writer_guid().guidPrefix)) {
+      set(r, wire::Code::invalid_request,
+          "job_cancel: only the client that started job " + std::to_string(request.job_id()) + " may cancel it");
       return;
     }
     job->cancel.store(true);  // polled by the job every 10 ms
   }
-  contimo_msgs::Reply r = job_reply(code(wire::Code::ok), "");
+  set(r, wire::Code::ok, "");
   contimo_msgs::JobReply jr;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -105,23 +97,15 @@ void JobManager::submit(const contimo_msgs::Request& request, const Route& route
       r.message(job->message);
   }
   r.job({jr});
-  finish_(request, route, received, r);
 }
 
-void JobManager::start(const contimo_msgs::Request& request, const Route& route, Clock::time_point received) {
-  const auto code = [](wire::Code c) { return static_cast<int32_t>(c); };
-  const RobotModel* robot = robots_.find(request.robot());
-  if (!robot) {
-    std::string known;
-    for (const auto& n : robots_.names()) known += (known.empty() ? "" : ", ") + n;
-    refuse(request, route, received, code(wire::Code::invalid_request),
-           "job_start: unknown robot '" + request.robot() + "' (known: " + known + ")");
-    return;
-  }
+void JobManager::start(const Work& work, contimo_msgs::Reply& r) {
+  const contimo_msgs::Request& request = work.request;
+  const RobotModel* robot = work.robots->find(request.robot());  // the jobs handler checked the robot
   auto job = std::make_shared<Job>();
   job->start = request;
-  job->route = route;
-  job->participant = participant_hex(route.writer_guid().guidPrefix);
+  job->route = work.route;
+  job->participant = participant_hex(work.route.writer_guid().guidPrefix);
   job->request = wire::to_workspace(request.job()[0], robot->type());
   job->request.threads = config_.threads;
   const std::uint64_t cells = workspace_cells(*robot, job->request);
@@ -137,8 +121,8 @@ void JobManager::start(const contimo_msgs::Request& request, const Route& route,
       if (n > 0 && n <= config_.max_cells) break;
       coarser *= 1.01;
     }
-    refuse(request, route, received, code(wire::Code::invalid_request),
-           "job_start: a grid of " + std::to_string(cells) + " cells at " + std::to_string(job->request.resolution) +
+    set(r, wire::Code::invalid_request,
+        "job_start: a grid of " + std::to_string(cells) + " cells at " + std::to_string(job->request.resolution) +
                " m is more than this daemon's limit of " + std::to_string(config_.max_cells) +
                " cells; use a resolution of at least " + std::to_string(coarser) + " m");
     return;
@@ -146,16 +130,14 @@ void JobManager::start(const contimo_msgs::Request& request, const Route& route,
   expire();
   std::unique_lock<std::mutex> lock(mutex_);
   if (stopped_) {
-    lock.unlock();
-    refuse(request, route, received, code(wire::Code::shutting_down), "job_start: the service is shutting down");
+    set(r, wire::Code::shutting_down, "job_start: the service is shutting down");
     return;
   }
   int running = 0;
   for (const auto& [id, j] : jobs_) running += j->state == contimo_msgs::JOB_RUNNING;
   if (running >= config_.max_running) {
-    lock.unlock();
-    refuse(request, route, received, code(wire::Code::overloaded),
-           "job_start: " + std::to_string(running) + " job(s) running, the most this daemon runs at once; retry later");
+    set(r, wire::Code::overloaded,
+        "job_start: " + std::to_string(running) + " job(s) running, the most this daemon runs at once; retry later");
     return;
   }
   do job->id = ids_() >> 1;  // random, so ids are not guessable from one's own; 63 bits, never 0
@@ -166,14 +148,14 @@ void JobManager::start(const contimo_msgs::Request& request, const Route& route,
   describe(*job, jr, false);
   job->thread = std::thread([this, job] { run(job); });
   lock.unlock();
-  contimo_msgs::Reply r = job_reply(code(wire::Code::ok), "");
+  set(r, wire::Code::ok, "");
   r.job({jr});
-  finish_(request, route, received, r);
 }
 
 void JobManager::run(const std::shared_ptr<Job>& job) {
   auto feedback = [&](int32_t state, const std::string& message) {
-    contimo_msgs::Reply r = job_reply(static_cast<int32_t>(wire::Code::ok), message);
+    contimo_msgs::Reply r;
+    set(r, wire::Code::ok, message);
     r.client_id(job->start.client_id());
     r.request_id(job->start.request_id());
     r.op(contimo_msgs::OP_JOB_FEEDBACK);
@@ -205,14 +187,14 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
   contimo_msgs::WorkspaceResultMsg packed;
   int32_t state = contimo_msgs::JOB_FAILED;
   std::string message = w.message;
-  if (w.outcome == WorkspaceOutcome::completed) {
+  if (w.status == Status::ok) {
     state = contimo_msgs::JOB_COMPLETED;
     wire::to_msg(w, packed);
     message.clear();
-  } else if (w.outcome == WorkspaceOutcome::cancelled && job->timed_out.load()) {
+  } else if (w.status == Status::cancelled && job->timed_out.load()) {
     message = "the job ran longer than this daemon's limit of " +
               std::to_string(config_.max_duration.count() / 1000) + " s";
-  } else if (w.outcome == WorkspaceOutcome::cancelled) {
+  } else if (w.status == Status::cancelled) {
     state = contimo_msgs::JOB_CANCELLED;
   }
   {

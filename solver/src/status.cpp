@@ -11,6 +11,12 @@ const char* to_string(Status s) {
     case Status::invalid_request: return "invalid_request";
     case Status::nearest_feasible: return "nearest_feasible";
     case Status::singular: return "singular";
+    case Status::cancelled: return "cancelled";
+    case Status::overloaded: return "overloaded";
+    case Status::deadline_exceeded: return "deadline_exceeded";
+    case Status::shutting_down: return "shutting_down";
+    case Status::internal: return "internal";
+    case Status::timeout: return "timeout";
   }
   return "unknown";
 }

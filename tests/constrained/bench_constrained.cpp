@@ -146,7 +146,7 @@ void BM_PoolThroughput(benchmark::State& state) {
     ConstrainedIkRequest r;
     r.target = targets[i % targets.size()];
     const pool::PoolReply rep = p->solve("cdr", r, Clock::now() + std::chrono::seconds(10));
-    failed += rep.status != pool::PoolStatus::ok;
+    failed += rep.status != Status::ok;
     ++i;
   }
   state.SetItemsProcessed(state.iterations());

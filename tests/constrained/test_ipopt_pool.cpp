@@ -49,7 +49,7 @@ TEST(IpoptPool, ConcurrentSolvesFromSeveralThreadsAllSucceedAndMatchSequentialOn
   std::vector<Vec3> expected;
   for (const Job& j : js) {
     const PoolReply r = pool.solve(j.robot, request(j.target), in(5000ms));
-    ASSERT_EQ(r.status, PoolStatus::ok) << r.message;
+    ASSERT_EQ(r.status, Status::ok) << r.message;
     ASSERT_EQ(r.result.solution.status, Status::nearest_feasible) << r.result.solution.message;
     expected.push_back(r.result.solution.actuation);
   }
@@ -63,7 +63,7 @@ TEST(IpoptPool, ConcurrentSolvesFromSeveralThreadsAllSucceedAndMatchSequentialOn
         // each request may queue behind others); a worker that hangs still fails it (restart, not ok).
         const PoolReply r = pool.solve(js[i].robot, request(js[i].target), in(30000ms));
         ++total;
-        good += r.status == PoolStatus::ok && r.result.solution.actuation == expected[i];
+        good += r.status == Status::ok && r.result.solution.actuation == expected[i];
       }
     });
   for (std::thread& c : clients) c.join();
@@ -80,7 +80,7 @@ TEST(IpoptPool, SeveralClientProcessesEachWithTheirOwnPoolSolveAtOnce) {
       int bad = 0;
       {
         IpoptPool pool(config(1, false));
-        for (const Job& j : jobs()) bad += pool.solve(j.robot, request(j.target), in(10000ms)).status != PoolStatus::ok;
+        for (const Job& j : jobs()) bad += pool.solve(j.robot, request(j.target), in(10000ms)).status != Status::ok;
       }
       ::_exit(bad == 0 ? 0 : 1);
     }
@@ -95,7 +95,7 @@ TEST(IpoptPool, SeveralClientProcessesEachWithTheirOwnPoolSolveAtOnce) {
 
 struct Fault {
   const char* name;
-  PoolStatus status;
+  Status status;
   std::uint64_t PoolCounters::*counter;
 };
 
@@ -111,7 +111,7 @@ TEST_P(PoolFault, IsDetectedReplacedCountedAndLeavesOtherRequestsAlone) {
     while (!done) {
       const PoolReply r = pool.solve("cdr", request(Vec3(0.4, 0.0, -0.175)), in(10000ms));
       ++others;
-      others_ok += r.status == PoolStatus::ok && r.result.solution.status == Status::nearest_feasible;
+      others_ok += r.status == Status::ok && r.result.solution.status == Status::nearest_feasible;
     }
   });
   std::this_thread::sleep_for(20ms);
@@ -119,13 +119,13 @@ TEST_P(PoolFault, IsDetectedReplacedCountedAndLeavesOtherRequestsAlone) {
   const PoolReply bad = pool.solve("cdr", request(Vec3(0.4, 0.0, -0.175)), in(400ms), f.name);
   const double took = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_EQ(bad.status, f.status) << bad.message;
-  if (f.status == PoolStatus::deadline_exceeded) {
+  if (f.status == Status::deadline_exceeded) {
     EXPECT_LT(took, 0.4 + 1.5);  // the deadline, then kill and respawn (slow on a loaded machine)
   }
   // The pool is whole again: the next requests succeed.
   for (int k = 0; k < 3; ++k) {
     const PoolReply r = pool.solve("planar", request(Vec3(0.2, 0.0, 0.0)), in(10000ms));
-    EXPECT_EQ(r.status, PoolStatus::ok) << r.message;
+    EXPECT_EQ(r.status, Status::ok) << r.message;
   }
   done = true;
   other.join();
@@ -138,10 +138,10 @@ TEST_P(PoolFault, IsDetectedReplacedCountedAndLeavesOtherRequestsAlone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Injected, PoolFault,
-                         ::testing::Values(Fault{"crash", PoolStatus::internal, &PoolCounters::crashes},
-                                           Fault{"exit0", PoolStatus::internal, &PoolCounters::exits},
-                                           Fault{"hang", PoolStatus::deadline_exceeded, &PoolCounters::hangs},
-                                           Fault{"garbage", PoolStatus::internal, &PoolCounters::bad_replies}),
+                         ::testing::Values(Fault{"crash", Status::internal, &PoolCounters::crashes},
+                                           Fault{"exit0", Status::internal, &PoolCounters::exits},
+                                           Fault{"hang", Status::deadline_exceeded, &PoolCounters::hangs},
+                                           Fault{"garbage", Status::internal, &PoolCounters::bad_replies}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 TEST(IpoptPool, AWorkerKilledWhileIdleIsReplacedBeforeItsNextRequest) {
@@ -150,7 +150,7 @@ TEST(IpoptPool, AWorkerKilledWhileIdleIsReplacedBeforeItsNextRequest) {
   ::kill(old, SIGKILL);
   std::this_thread::sleep_for(50ms);
   const PoolReply r = pool.solve("cdr", request(Vec3(0.4, 0.0, -0.175)), in(10000ms));
-  EXPECT_EQ(r.status, PoolStatus::ok) << r.message;
+  EXPECT_EQ(r.status, Status::ok) << r.message;
   EXPECT_EQ(pool.restarts(), 1u);
   EXPECT_NE(pool.pids().at(0), old);
 }
@@ -158,14 +158,14 @@ TEST(IpoptPool, AWorkerKilledWhileIdleIsReplacedBeforeItsNextRequest) {
 TEST(IpoptPool, FaultRequestsAreIgnoredUnlessInjectionIsAllowed) {
   IpoptPool pool(config(1, false));
   const PoolReply r = pool.solve("cdr", request(Vec3(0.4, 0.0, -0.175)), in(10000ms), "crash");
-  EXPECT_EQ(r.status, PoolStatus::ok);
+  EXPECT_EQ(r.status, Status::ok);
   EXPECT_EQ(pool.restarts(), 0u);
 }
 
 TEST(IpoptPool, UnknownRobotIsAnInvalidRequestNotAFault) {
   IpoptPool pool(config(1, false));
   const PoolReply r = pool.solve("hexapod", request(Vec3::Zero()), in(10000ms));
-  EXPECT_EQ(r.status, PoolStatus::ok);
+  EXPECT_EQ(r.status, Status::ok);
   EXPECT_EQ(r.result.solution.status, Status::invalid_request);
   EXPECT_THAT(r.result.solution.message, ::testing::HasSubstr("unknown robot"));
 }
@@ -175,7 +175,7 @@ TEST(IpoptPool, NoFreeWorkerBeforeTheDeadlineIsDeadlineExceeded) {
   std::thread hog([&] { pool.solve("cdr", request(Vec3(0.4, 0, -0.175)), in(600ms), "hang"); });
   std::this_thread::sleep_for(100ms);
   const PoolReply r = pool.solve("cdr", request(Vec3(0.4, 0, -0.175)), in(200ms));
-  EXPECT_EQ(r.status, PoolStatus::deadline_exceeded);
+  EXPECT_EQ(r.status, Status::deadline_exceeded);
   hog.join();
 }
 

@@ -20,7 +20,7 @@ TEST(Workspace, CdrVolumeIsThePapersWithinThreePercent) {
   r.resolution = 0.01;  // coarse for a short test; the 5 mm figure is the benchmark's
   r.threads = 2;
   const WorkspaceResult w = analyse_workspace(*m, r);
-  ASSERT_EQ(w.outcome, WorkspaceOutcome::completed);
+  ASSERT_EQ(w.status, Status::ok);
   EXPECT_NEAR(w.measure * 1e9, 9.47e7, 0.03 * 9.47e7);
 }
 
@@ -53,7 +53,7 @@ TEST(Workspace, PlanarAreaHasABoundaryAndContainsThePaperCircle) {
   WorkspaceRequest r;
   r.resolution = 0.002;
   const WorkspaceResult w = analyse_workspace(*m, r);
-  ASSERT_EQ(w.outcome, WorkspaceOutcome::completed);
+  ASSERT_EQ(w.status, Status::ok);
   EXPECT_GT(w.measure, 3.14159 * 0.05 * 0.05);  // the planar paper's 50 mm circle lies inside
   EXPECT_FALSE(w.boundary().empty());
   EXPECT_NE(workspace_svg(w).find("<rect"), std::string::npos);
@@ -77,7 +77,7 @@ TEST(Workspace, ProgressAtLeastOnceASecondAndCancelWithin100ms) {
   });
   const auto returned = std::chrono::steady_clock::now();
   canceller.join();
-  EXPECT_EQ(w.outcome, WorkspaceOutcome::cancelled);
+  EXPECT_EQ(w.status, Status::cancelled);
   EXPECT_LT(std::chrono::duration<double>(returned - cancelled_at).count(), 0.1);
   ASSERT_GE(stamps.size(), 2u);
   for (std::size_t k = 1; k < stamps.size(); ++k) EXPECT_LT(stamps[k] - stamps[k - 1], 1.0);
@@ -87,7 +87,7 @@ TEST(Workspace, BadResolutionIsRejected) {
   auto m = load("planar");
   WorkspaceRequest r;
   r.resolution = 0.0;
-  EXPECT_EQ(analyse_workspace(*m, r).outcome, WorkspaceOutcome::invalid_request);
+  EXPECT_EQ(analyse_workspace(*m, r).status, Status::invalid_request);
 }
 
 }  // namespace

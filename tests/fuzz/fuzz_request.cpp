@@ -94,7 +94,7 @@ void convert_valid(const contimo_msgs::Request& r) {
       MotionSpec spec;
       try {
         spec = parse_motion_spec(r.motion_spec());
-      } catch (const std::exception&) {  // the engine's catch (engine_plan.cpp): a refusal, not a crash
+      } catch (const std::exception&) {  // the engine's catch (handlers/plan.cpp): a refusal, not a crash
         return;
       }
       wire::apply_model(r, spec);  // planning itself: fuzz_motion_spec

@@ -294,7 +294,7 @@ void write_replies(const RobotModel& cdr, const RobotModel& planar) {
   r.job({j});
   put("job_feedback", r);
   WorkspaceResult ws;
-  ws.outcome = WorkspaceOutcome::completed;
+  ws.status = Status::ok;
   ws.resolution = 0.01;
   ws.cells = {4, 3, 2};
   ws.inside.assign(24, 0);

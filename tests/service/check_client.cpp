@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     fk.input = Vec3(q(), q(), q());
     const Solution want_fk = m.fk(fk);
     const client::Result got_fk = c.fk(m.name(), fk, call);
-    if (got_fk.code != wire::to_code(want_fk.status) || !(got_fk.solution.pose == want_fk.pose)) {
+    if (got_fk.code != want_fk.status || !(got_fk.solution.pose == want_fk.pose)) {
       std::fprintf(stderr, "check_client: fk %d differs (%s)\n", i, wire::to_string(got_fk.code));
       ++wrong;
     }
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     ik.target = want_fk.pose;
     const Solution want_ik = m.ik(ik);
     const client::Result got_ik = c.ik(m.name(), ik, call);
-    if (got_ik.code != wire::to_code(want_ik.status) || !(got_ik.solution.actuation == want_ik.actuation) ||
+    if (got_ik.code != want_ik.status || !(got_ik.solution.actuation == want_ik.actuation) ||
         got_ik.solution.iterations != want_ik.iterations) {
       std::fprintf(stderr, "check_client: ik %d differs (%s)\n", i, wire::to_string(got_ik.code));
       ++wrong;

@@ -272,7 +272,7 @@ TEST(KinetostaticEngine, WorkersShareOneModelAndAgreeWithSequentialSolves) {
     q.target = targets[r.request_id()];
     q.load = kilogram();
     const KinetostaticResult want = cdr_model().ik(q);
-    ASSERT_EQ(code(r), wire::to_code(want.status)) << r.request_id() << " " << r.message();
+    ASSERT_EQ(code(r), want.status) << r.request_id() << " " << r.message();
     EXPECT_EQ(wire::to_kinetostatic_result(r).actuation, want.actuation) << r.request_id();
   }
 }

@@ -159,7 +159,7 @@ TEST(EnginePlan, ARefusedPathGivesTheStatusCheckAndSample) {
   const char* low = R"({"v_max": 0.4, "a_max": 4, "segments": [{"line": {"from": [0, 0, -0.2], "to": [0, 0, -0.6]}}]})";
   const Trajectory w2 = plan_trajectory(shipped("cdr"), parse_motion_spec(low));
   const contimo_msgs::Reply r2 = ask(plan_request(2, "cdr", low));
-  EXPECT_EQ(code(r2), wire::to_code(w2.status));
+  EXPECT_EQ(code(r2), w2.status);
   EXPECT_NE(code(r2), Code::ok);
   expect_same(wire::to_trajectory(r2), w2);
 }

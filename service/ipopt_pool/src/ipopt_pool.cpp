@@ -18,16 +18,6 @@ extern char** environ;
 
 namespace contimo::pool {
 
-const char* to_string(PoolStatus s) {
-  switch (s) {
-    case PoolStatus::ok: return "ok";
-    case PoolStatus::deadline_exceeded: return "deadline_exceeded";
-    case PoolStatus::internal: return "internal";
-    case PoolStatus::shutting_down: return "shutting_down";
-  }
-  return "unknown";
-}
-
 std::string IpoptPool::default_worker_path() {
   if (const char* env = std::getenv("CONTIMO_IPOPT_WORKER"); env && *env) return env;
   char self[4096];
@@ -174,13 +164,13 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
     };
     idle_.wait_until(lock, deadline, [&] { return stopping_ || free_slot() != nullptr; });
     if (stopping_) {
-      reply.status = PoolStatus::shutting_down;
+      reply.status = Status::shutting_down;
       reply.message = "the constrained-IK pool is shutting down";
       return reply;
     }
     slot = free_slot();
     if (!slot) {
-      reply.status = PoolStatus::deadline_exceeded;
+      reply.status = Status::deadline_exceeded;
       reply.message = "no constrained-IK worker became free before the deadline";
       return reply;
     }
@@ -203,7 +193,7 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
     try {
       spawn(s);
     } catch (const std::exception& e) {
-      reply.status = PoolStatus::internal;
+      reply.status = Status::internal;
       reply.message = std::string("no constrained-IK worker: ") + e.what();
       release();
       return reply;
@@ -215,19 +205,19 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
   if (r == 1) {
     try {
       reply.result = protocol::decode_result(body, reply.solve_time_us);
-      reply.status = PoolStatus::ok;
+      reply.status = Status::ok;
       ++solved_;
     } catch (const std::exception& e) {
-      reply.status = PoolStatus::internal;
+      reply.status = Status::internal;
       reply.message = "constrained-IK worker " + std::to_string(s.pid) + " sent a malformed reply; replaced";
       replace(s, Fault::bad_reply, reply.message);
     }
   } else if (r == -1) {
-    reply.status = PoolStatus::deadline_exceeded;
+    reply.status = Status::deadline_exceeded;
     reply.message = "constrained-IK worker " + std::to_string(s.pid) + " did not answer before the deadline; replaced";
     replace(s, Fault::hang, reply.message);
   } else {
-    reply.status = PoolStatus::internal;
+    reply.status = Status::internal;
     reply.message = "constrained-IK worker " + std::to_string(s.pid) + " failed during the request; replaced";
     replace(s, r == -2 ? Fault::bad_reply : Fault::died, reply.message);
   }

@@ -114,15 +114,6 @@ void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, st
 
 }  // namespace
 
-const char* to_string(WorkspaceOutcome o) {
-  switch (o) {
-    case WorkspaceOutcome::completed: return "completed";
-    case WorkspaceOutcome::cancelled: return "cancelled";
-    case WorkspaceOutcome::invalid_request: return "invalid_request";
-  }
-  return "unknown";
-}
-
 bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool interference) {
   const auto* m = dynamic_cast<const CdrModel*>(&model);
   if (!m || !position.allFinite()) return false;
@@ -208,7 +199,7 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
   for (std::thread& th : pool) th.join();
   out.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (stop.load() && rows_done.load() < rows) {
-    out.outcome = WorkspaceOutcome::cancelled;
+    out.status = Status::cancelled;
     out.message = "cancelled after " + std::to_string(rows_done.load()) + " of " + std::to_string(rows) + " rows";
     out.inside.clear();
     report();
@@ -218,7 +209,7 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
   for (std::uint8_t v : out.inside) out.count += v;
   for (std::size_t r : rejected) out.rejected_by_interference += r;
   out.measure = static_cast<double>(out.count) * res * res * (cdr ? res : 1.0);
-  out.outcome = WorkspaceOutcome::completed;
+  out.status = Status::ok;
   return out;
 }
 

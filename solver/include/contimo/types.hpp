@@ -16,7 +16,9 @@ using Mat3 = Eigen::Matrix3d;
 //! The robot families the solver models.
 enum class RobotType { cdr, planar };
 
-//! Outcome of a solve. The IDL mirrors these values one-to-one; service-only statuses start at 100.
+//! The one status vocabulary: of a solve, of a feature (workspace, calibration), of a service call. The IDL's
+//! STATUS_* constants mirror these values one-to-one (static_asserts in the wire library); 0..7 come from the
+//! solver and its features, 100 and up only from the service and the client library.
 enum class Status : int {
   ok = 0,
   unreachable = 1,      //!< no solution at all (outside the geometric workspace)
@@ -25,7 +27,16 @@ enum class Status : int {
   invalid_request = 4,  //!< NaN, infinity, wrong size, unknown robot or input kind
   nearest_feasible = 5, //!< constrained IK: the target is not reachable within limits; the nearest feasible pose
   singular = 6,         //!< a trajectory passes through or too near a singularity
+  cancelled = 7,        //!< a long analysis (workspace, calibration) stopped on request
+  // The service's: never returned by a solver call.
+  overloaded = 100,         //!< the queue (or this client's share of it) is full; retry later
+  deadline_exceeded = 101,  //!< the request's deadline passed before or during the solve
+  shutting_down = 102,      //!< the daemon is stopping
+  internal = 103,           //!< a bug or a crashed worker process; the request may be retried
+  timeout = 104,            //!< client-side only: no reply within the call's timeout; never on the wire
 };
+//! A status a solver call may return (0..7), as opposed to the service's (100 and up).
+inline bool is_solver_status(Status s) { return static_cast<int>(s) >= 0 && static_cast<int>(s) <= 7; }
 
 //! Which limit a `limit_violation` refers to.
 enum class LimitKind : int { none = 0, actuation = 1, bending = 2, passive_joint = 3 };

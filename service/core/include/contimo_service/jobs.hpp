@@ -20,8 +20,7 @@
 
 #include "contimo/robot_registry.hpp"
 #include "contimo/workspace.hpp"
-#include "contimo.h"
-#include <fastdds/rtps/common/SampleIdentity.h>
+#include "contimo_service/work.hpp"
 
 namespace contimo::service {
 
@@ -37,21 +36,17 @@ struct JobConfig {
 
 class JobManager {
  public:
-  using Clock = std::chrono::steady_clock;
-  using Route = eprosima::fastrtps::rtps::SampleIdentity;
-  //! Sends a reply for a request (fills ids and op from the request, records metrics). Thread-safe.
-  using Finish = std::function<void(const contimo_msgs::Request&, const Route&, Clock::time_point, contimo_msgs::Reply&)>;
   //! Sends a feedback reply as it is (ids and op already set). Thread-safe.
   using Send = std::function<void(const Route&, contimo_msgs::Reply&)>;
 
-  //! `robots`: for descriptions only (each job builds its own model); must outlive the manager.
-  JobManager(JobConfig config, const RobotRegistry& robots, Finish finish, Send send);
+  JobManager(JobConfig config, Send send);
   ~JobManager();  //!< stop()
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
 
-  //! OP_JOB_START, OP_JOB_RESULT, OP_JOB_CANCEL (validated by wire::validate). Always replies once.
-  void submit(const contimo_msgs::Request& request, const Route& route, Clock::time_point received);
+  //! OP_JOB_START, OP_JOB_RESULT, OP_JOB_CANCEL (validated by wire::validate): fills the reply (status, message,
+  //! job section) at once; a started job runs on its own thread and sends its feedback with Send.
+  void submit(const Work& work, contimo_msgs::Reply& reply);
   //! Cancels every running job and joins their threads (each sends its final feedback). Idempotent.
   void stop();
   //! Drops results past their TTL and joins finished threads (the status loop calls it every second).
@@ -66,16 +61,12 @@ class JobManager {
 
  private:
   struct Job;
-  void start(const contimo_msgs::Request& request, const Route& route, Clock::time_point received);
+  void start(const Work& work, contimo_msgs::Reply& reply);
   void run(const std::shared_ptr<Job>& job);
   void describe(const Job& job, contimo_msgs::JobReply& out, bool with_result) const;
-  void refuse(const contimo_msgs::Request& request, const Route& route, Clock::time_point received, int32_t code,
-              std::string message);
   std::shared_ptr<Job> find(std::uint64_t id);
 
   JobConfig config_;
-  const RobotRegistry& robots_;
-  Finish finish_;
   Send send_;
   mutable std::mutex mutex_;
   std::map<std::uint64_t, std::shared_ptr<Job>> jobs_;

@@ -15,26 +15,11 @@
 #include <thread>
 #include <vector>
 
-#include <fastdds/rtps/common/SampleIdentity.h>
-
-#include "contimo.h"
 #include "contimo_service/fair_queue.hpp"
+#include "contimo_service/work.hpp"
 #include "contimo_wire/wire.hpp"
 
 namespace contimo::service {
-
-using Clock = std::chrono::steady_clock;
-//! Where a reply goes: the request's sample identity (the reply's related_sample_identity).
-using Route = eprosima::fastrtps::rtps::SampleIdentity;
-
-//! A request admitted by the engine, with what every lane needs to serve it.
-struct Work {
-  contimo_msgs::Request request;
-  Route route;
-  Clock::time_point received;
-  Clock::time_point deadline;
-  std::string caller;  //!< caller_key(route, client id): whose warm start, whose queue share
-};
 
 class Lane {
  public:

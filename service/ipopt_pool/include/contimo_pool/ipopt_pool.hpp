@@ -26,17 +26,11 @@ struct PoolConfig {
   std::chrono::milliseconds start_timeout{10000};  //!< for a worker to load its robots and say ready
 };
 
-//! How a pool request ended. Only `ok` carries a solver result; the others map to service statuses.
-enum class PoolStatus : int {
-  ok = 0,                 //!< the worker answered; see result.solution.status
-  deadline_exceeded = 1,  //!< no answer (or no free worker) before the deadline; a hung worker was replaced
-  internal = 2,           //!< the worker crashed, exited or sent garbage; it was replaced
-  shutting_down = 3,      //!< the pool is being destroyed
-};
-const char* to_string(PoolStatus s);
-
 struct PoolReply {
-  PoolStatus status = PoolStatus::internal;
+  //! How the pool request ended: ok (the worker answered; see result.solution.status), deadline_exceeded (no
+  //! answer, or no free worker, before the deadline; a hung worker was replaced), internal (the worker crashed,
+  //! exited or sent garbage; it was replaced) or shutting_down (the pool is being destroyed).
+  Status status = Status::internal;
   std::string message;            //!< empty when ok; what happened to the worker otherwise
   ConstrainedIkResult result;
   double solve_time_us = 0.0;     //!< measured in the worker

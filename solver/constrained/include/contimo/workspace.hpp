@@ -27,11 +27,8 @@ struct WorkspaceProgress {
 };
 using WorkspaceProgressFn = std::function<void(const WorkspaceProgress&)>;
 
-enum class WorkspaceOutcome : int { completed = 0, cancelled = 1, invalid_request = 2 };
-const char* to_string(WorkspaceOutcome o);
-
 struct WorkspaceResult {
-  WorkspaceOutcome outcome = WorkspaceOutcome::invalid_request;
+  Status status = Status::invalid_request;  //!< ok (completed), cancelled or invalid_request
   std::string message;
   RobotType robot = RobotType::cdr;
   double resolution = 0.0, phi = 0.0;
