@@ -13,3 +13,14 @@ if(CONTIMO_BUILD_BENCHMARKS)
   target_link_libraries(contimo_bench_main PUBLIC benchmark::benchmark)
   contimo_target_options(contimo_bench_main)
 endif()
+
+# The packet-loss shim (LD_PRELOAD, tests only): drops and delays loopback UDP datagrams where the kernel has no
+# netem (loss_shim.cpp says how; tests/service/loss_shim.sh runs the daemon and clients under it). Built without
+# the sanitizer flags the other targets inherit: it is preloaded into processes before their sanitizer runtime and
+# must not pull one in itself.
+find_package(Threads REQUIRED)
+add_library(contimo_loss_shim MODULE loss_shim.cpp)
+set_property(TARGET contimo_loss_shim PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET contimo_loss_shim PROPERTY LINK_OPTIONS "")
+target_link_libraries(contimo_loss_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+contimo_target_options(contimo_loss_shim)
