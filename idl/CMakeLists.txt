@@ -19,7 +19,7 @@ add_custom_command(
   COMMENT "fastddsgen contimo.idl"
   VERBATIM)
 
-add_library(contimo_idl STATIC ${CONTIMO_GEN_SOURCES} guarded_types.cpp)
+add_library(contimo_idl STATIC ${CONTIMO_GEN_SOURCES} guarded_types.cpp cdr_prescan.cpp)
 add_library(contimo::idl ALIAS contimo_idl)
 target_include_directories(contimo_idl PUBLIC ${CONTIMO_GEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(contimo_idl PUBLIC fastcdr fastrtps)

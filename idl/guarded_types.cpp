@@ -1,20 +1,30 @@
 #include "contimo_idl/guarded_types.hpp"
 
 #include "contimoPubSubTypes.h"
+#include "contimo_idl/cdr_prescan.hpp"
 
 namespace contimo::idl {
 namespace {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
+using Prescan = std::optional<std::size_t> (*)(const std::uint8_t*, std::size_t);
 
 template <class Generated>
 class Guarded final : public Generated {
  public:
-  explicit Guarded(std::uint32_t max_bytes) : max_bytes_(max_bytes) { this->m_typeSize = max_bytes; }
+  Guarded(std::uint32_t max_bytes, Prescan prescan) : max_bytes_(max_bytes), prescan_(prescan) {
+    this->m_typeSize = max_bytes;
+  }
 
   bool deserialize(SerializedPayload_t* payload, void* data) override {
     if (payload == nullptr || payload->length > max_bytes_) {
       decode_stats().oversized.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
+    // Before Fast CDR sees it: a sequence claiming more elements than the rest of the payload could hold would be
+    // resized (allocated and zeroed) to that count before its first element fails (cdr_prescan.hpp).
+    if (!prescan_(payload->data, payload->length)) {
+      decode_stats().malformed.fetch_add(1, std::memory_order_relaxed);
       return false;
     }
     try {
@@ -27,6 +37,7 @@ class Guarded final : public Generated {
 
  private:
   const std::uint32_t max_bytes_;
+  const Prescan prescan_;
 };
 
 }  // namespace
@@ -37,13 +48,13 @@ DecodeStats& decode_stats() {
 }
 
 eprosima::fastdds::dds::TypeSupport request_type() {
-  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::RequestPubSubType>(max_request_bytes));
+  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::RequestPubSubType>(max_request_bytes, prescan::request));
 }
 eprosima::fastdds::dds::TypeSupport reply_type() {
-  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::ReplyPubSubType>(max_reply_bytes));
+  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::ReplyPubSubType>(max_reply_bytes, prescan::reply));
 }
 eprosima::fastdds::dds::TypeSupport status_type() {
-  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::ServiceStatusPubSubType>(max_status_bytes));
+  return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::ServiceStatusPubSubType>(max_status_bytes, prescan::status));
 }
 
 }  // namespace contimo::idl

@@ -134,6 +134,13 @@ contimo_target_options(test_service_hostile)
 gtest_discover_tests(test_service_hostile DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+# The guarded type supports' pre-scan: forged sequence lengths refused before Fast CDR allocates, valid samples
+# (the largest plans included) decoded as sent. Its own main: it re-executes itself to measure peak memory.
+add_executable(test_service_guarded_types test_guarded_types.cpp)
+target_link_libraries(test_service_guarded_types PRIVATE contimo::idl GTest::gtest)
+contimo_target_options(test_service_guarded_types)
+gtest_discover_tests(test_service_guarded_types DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 60)
+
 # Churn, discovery and soak (RUN_SERIAL: each starts a daemon and measures timing). The 10^6-request soak is a
 # DISABLED_ gtest, registered once more below as its own CTest test with the label soak, which deploy/setup.sh
 # test (CI) excludes: run it with `ctest -L soak` (about 1-2 minutes).
@@ -181,6 +188,9 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  else()\n"
      "    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;hostile\")\n"
      "  endif()\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_guarded_types_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;hostile\")\n"
      "endforeach()\n"
      "foreach(t IN LISTS test_service_churn_TESTS)\n"
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"

@@ -2,8 +2,11 @@
 //! Type supports that never let bytes from the network throw. fastddsgen's deserialize() catches only Fast CDR's
 //! NotEnoughMemoryException; any other (an invalid boolean byte, a bad enum: BadParamException) escaped from
 //! DataReader::take_next_sample and terminated the process. Here every exception is caught and counted, and a
-//! payload over the type's byte limit is dropped before it is decoded. When deserialize() returns false, Fast
-//! DDS 2.9 removes the sample from the reader's history and goes on with the next one.
+//! payload over the type's byte limit is dropped before it is decoded. A payload whose sequence lengths claim
+//! more elements than its remaining bytes could hold is refused (counted malformed) before Fast CDR resizes a
+//! vector to the claimed count (cdr_prescan.hpp): no sample makes its reader allocate more than a small multiple
+//! of its own size. When deserialize() returns false, Fast DDS 2.9 removes the sample from the reader's history
+//! and goes on with the next one.
 
 #include <atomic>
 #include <cstdint>
@@ -13,7 +16,7 @@ namespace contimo::idl {
 
 //! What a participant refused to decode, since it started. Shared by every guarded type of one process.
 struct DecodeStats {
-  std::atomic<std::uint64_t> malformed{0};  //!< deserialisation failed (any exception, or a short buffer)
+  std::atomic<std::uint64_t> malformed{0};  //!< deserialisation failed (any exception, a short buffer, a forged length)
   std::atomic<std::uint64_t> oversized{0};  //!< payload over the type's byte limit, not decoded
 };
 DecodeStats& decode_stats();
