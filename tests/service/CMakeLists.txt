@@ -163,9 +163,20 @@ set_tests_properties(service.soak.OneMillionRequests PROPERTIES LABELS soak TIME
 # netem; exit 77 (skipped) where a namespace cannot be made or netem is missing. Its domain cannot meet another
 # test's: the namespace has its own loopback.
 add_test(NAME service.netns.PacketLossAndDelay
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>
+                 ${CONTIMO_SOURCE_PROFILE_DIR}/loopback.xml)
 set_tests_properties(service.netns.PacketLossAndDelay PROPERTIES LABELS netns TIMEOUT 240 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# The same loss and delay without netem (this kernel has none): contimo_loss_shim (tests/support/loss_shim.cpp),
+# preloaded into the daemon and both clients, drops and delays their loopback UDP datagrams. Labels loss and netns
+# (where users look for the netem test); about 30 s, in CI.
+add_test(NAME service.loss.PacketLossAndDelay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loss_shim.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>
+                 $<TARGET_FILE:contimo_check_client> $<TARGET_FILE:contimo_loss_shim>
+                 ${CONTIMO_SOURCE_PROFILE_DIR}/loopback.xml)
+set_tests_properties(service.loss.PacketLossAndDelay PROPERTIES LABELS "service;loss;netns" TIMEOUT 150 RUN_SERIAL TRUE
+                     ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
 # named b), so the kinetostatic and constrained service tests get their extra labels from a CTest include file

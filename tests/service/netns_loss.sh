@@ -4,14 +4,18 @@
 # Checks: every request ends ok or in a clear timeout (lost), none misrouted, no other status, the load tool and the
 # daemon do not crash or hang, the daemon exits 0 within 2 s of SIGTERM.
 #
-#   tests/service/netns_loss.sh CONTIMOD CONTIMO_LOAD
+#   tests/service/netns_loss.sh CONTIMOD CONTIMO_LOAD PROFILE
+#
+# Where the kernel has no netem (as on the development VM), service.loss.PacketLossAndDelay (loss_shim.sh) runs the
+# same cases with a userspace shim that drops and delays the processes' own datagrams.
 #
 # Needs root (or CAP_NET_ADMIN + CAP_SYS_ADMIN), iproute2 (ip, tc; deploy/setup.sh installs it) and the kernel's
 # netem qdisc. Exit 77 (CTest SKIP_RETURN_CODE) when a namespace cannot be created or netem is not in the kernel
 # (the check would then test nothing); any other failure exits 1.
 set -u
-contimod=${1:?usage: netns_loss.sh CONTIMOD CONTIMO_LOAD}
-load=${2:?usage: netns_loss.sh CONTIMOD CONTIMO_LOAD}
+contimod=${1:?usage: netns_loss.sh CONTIMOD CONTIMO_LOAD PROFILE}
+load=${2:?usage: netns_loss.sh CONTIMOD CONTIMO_LOAD PROFILE}
+profile=${3:?usage: netns_loss.sh CONTIMOD CONTIMO_LOAD PROFILE}
 ns="contimo-loss-$$"
 work=$(mktemp -d)
 dpid=""
@@ -36,20 +40,21 @@ fail=0
 run_case() {
   local name=$1; shift
   ip netns exec "$ns" tc qdisc replace dev lo root netem "$@" || { echo "FAIL [$name]: tc netem $*"; return 1; }
-  ip netns exec "$ns" "$contimod" --domain 7 --stats-s 0 --log-level warn >"$work/daemon-$name.log" 2>&1 &
+  ip netns exec "$ns" "$contimod" --domain 7 --profile "$profile" --stats-s 0 --log-level warn >"$work/daemon-$name.log" 2>&1 &
   dpid=$!
   local t0 t1 rc out
   out="$work/load-$name.txt"
   # contimo-load may exit non-zero when requests are lost: allowed here, its table says what happened.
-  timeout 90 ip netns exec "$ns" "$load" --domain 7 --clients 4 --requests 2000 --warmup 20 --duration 40 \
+  timeout 90 ip netns exec "$ns" "$load" --domain 7 --profile "$profile" --clients 4 --requests 2000 --warmup 20 --duration 40 \
     --timeout-ms 5000 >"$out" 2>"$work/load-$name.err"
   rc=$?
   if [ $rc -eq 124 ]; then echo "FAIL [$name]: contimo-load hung (killed after 90 s)"; fail=1; fi
   if ! kill -0 "$dpid" 2>/dev/null; then echo "FAIL [$name]: the daemon died: $(tail -3 "$work/daemon-$name.log")"; fail=1; fi
-  # The table: one row per operation, its last column "ok=N,timeout=M,..."; then "lost N, misrouted M, late L".
+  # The table: one row per operation, its statuses from the 10th column on ("ok=N timeout=M ..."); then
+  # "lost N, misrouted M, late L". (Reading only the last column missed every status but one.)
   cat "$out"
   local statuses misrouted
-  statuses=$(awk '$1 == "ik" || $1 == "ping" {print $NF}' "$out" | tr ',' '\n')
+  statuses=$(awk '$1 == "ik" || $1 == "ping" {for (i = 10; i <= NF; i++) print $i}' "$out")
   if [ -z "$statuses" ]; then echo "FAIL [$name]: no result table from contimo-load"; fail=1; fi
   if echo "$statuses" | grep -vqE '^(ok|timeout)=[0-9]+$'; then
     echo "FAIL [$name]: calls ended other than ok or timeout: $(echo "$statuses" | tr '\n' ' ')"; fail=1

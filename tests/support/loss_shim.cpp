@@ -2,8 +2,10 @@
 //
 // This kernel has no netem qdisc (tc qdisc ... netem fails, no modules), so tests/service/netns_loss.sh skips and
 // nothing exercised Fast DDS's repair path. This LD_PRELOAD library stands in for netem on the sending side: it
-// wraps sendto, sendmsg and sendmmsg (Fast DDS 2.9.1's UDPv4 transport sends through asio's synchronous
-// send_to, which glibc-side is ::sendmsg with an explicit destination; strace -f -e trace=network confirms it)
+// wraps sendto, sendmsg and sendmmsg (Fast DDS 2.9.1's UDPv4 transport sends each datagram through asio's
+// synchronous send_to, which is ::sendto: `strace -f -e trace=sendto,sendmsg,sendmmsg contimod` shows
+// sendto(fd, "RTPS...", n, MSG_NOSIGNAL, {AF_INET, 127.0.0.1:port}, 16) and no sendmsg; the other two are wrapped
+// so that another asio or glibc version cannot bypass the shim unnoticed)
 // and, for a UDP datagram whose destination is 127.0.0.0/8:
 //   - drops it with probability CONTIMO_LOSS (0..1): the call still reports success, as a lossy network would;
 //   - otherwise, with probability CONTIMO_DELAY_FRACTION (0..1, default 0), sends a copy CONTIMO_DELAY_MS
