@@ -22,7 +22,7 @@
 #
 #   tests/service/loss_shim.sh CONTIMOD CONTIMO_LOAD CHECK_CLIENT SHIM PROFILE
 #
-# Exit 0 when every case passed, 1 otherwise. About 30 s in all.
+# Exit 0 when every case passed, 1 otherwise. 27-36 s in all (four runs, `ctest -L loss`, shared 2-core VM).
 set -u
 contimod=${1:?usage: loss_shim.sh CONTIMOD CONTIMO_LOAD CHECK_CLIENT SHIM PROFILE}
 load=${2:?usage}
