@@ -347,6 +347,8 @@ TEST(GuardedTypes, OneByteAnElementPassesFastCdrsOwnCheckButNotThePrescan) {
   std::memcpy(buf.data() + c.getSerializedDataLength() - 4, &ten, 4);
   const Bytes r10(buf.begin(), buf.end());
   EXPECT_TRUE(contimo::idl::prescan::request(r10.data(), r10.size()).has_value());
+  EXPECT_TRUE(deserialize(guarded, r10, out));
+  EXPECT_EQ(out.load().size(), 10u);
 }
 
 //! The fresh process's growth of maxrss [kB] while the guarded (or, for the before-figure, the generated) type
