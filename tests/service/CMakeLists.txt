@@ -134,6 +134,13 @@ contimo_target_options(test_service_hostile)
 gtest_discover_tests(test_service_hostile DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+# The guarded type supports' pre-scan: forged sequence lengths refused before Fast CDR allocates, valid samples
+# (the largest plans included) decoded as sent. Its own main: it re-executes itself to measure peak memory.
+add_executable(test_service_guarded_types test_guarded_types.cpp)
+target_link_libraries(test_service_guarded_types PRIVATE contimo::idl GTest::gtest)
+contimo_target_options(test_service_guarded_types)
+gtest_discover_tests(test_service_guarded_types DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 60)
+
 # Churn, discovery and soak (RUN_SERIAL: each starts a daemon and measures timing). The 10^6-request soak is a
 # DISABLED_ gtest, registered once more below as its own CTest test with the label soak, which deploy/setup.sh
 # test (CI) excludes: run it with `ctest -L soak` (about 1-2 minutes).
@@ -156,9 +163,20 @@ set_tests_properties(service.soak.OneMillionRequests PROPERTIES LABELS soak TIME
 # netem; exit 77 (skipped) where a namespace cannot be made or netem is missing. Its domain cannot meet another
 # test's: the namespace has its own loopback.
 add_test(NAME service.netns.PacketLossAndDelay
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>
+                 ${CONTIMO_SOURCE_PROFILE_DIR}/loopback.xml)
 set_tests_properties(service.netns.PacketLossAndDelay PROPERTIES LABELS netns TIMEOUT 240 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# The same loss and delay without netem (this kernel has none): contimo_loss_shim (tests/support/loss_shim.cpp),
+# preloaded into the daemon and both clients, drops and delays their loopback UDP datagrams. Labels loss and netns
+# (where users look for the netem test); about 30 s, in CI.
+add_test(NAME service.loss.PacketLossAndDelay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loss_shim.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>
+                 $<TARGET_FILE:contimo_check_client> $<TARGET_FILE:contimo_loss_shim>
+                 ${CONTIMO_SOURCE_PROFILE_DIR}/loopback.xml)
+set_tests_properties(service.loss.PacketLossAndDelay PROPERTIES LABELS "service;loss;netns" TIMEOUT 150 RUN_SERIAL TRUE
+                     ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
 # named b), so the kinetostatic and constrained service tests get their extra labels from a CTest include file
@@ -181,6 +199,9 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  else()\n"
      "    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;hostile\")\n"
      "  endif()\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_guarded_types_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;hostile\")\n"
      "endforeach()\n"
      "foreach(t IN LISTS test_service_churn_TESTS)\n"
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"
