@@ -32,10 +32,12 @@ if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGE
   message(FATAL_ERROR "CONTIMO_BUILD_SERVICE needs the constrained, kinetostatic and trajectory features (drop them from CONTIMO_SKIP_FEATURES)")
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
-                        wire/participant.cpp wire/plan_wire.cpp wire/kinetostatic_wire.cpp)
+                        wire/participant.cpp wire/plan_wire.cpp wire/kinetostatic_wire.cpp
+                        wire/calibration_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
-target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps)
+target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps
+                      PRIVATE nlohmann_json::nlohmann_json)  # calibration_wire.cpp parses the JSON goals
 if(CONTIMO_FUZZ)
   # The fuzz build decodes and converts, never solves a loaded model: the wire uses the kinetostatic feature's types
   # only, and its Eigen-heavy solver was half of the fuzz build (2 cores). Its headers suffice there.

@@ -5,9 +5,12 @@
 add_library(contimo_service_core STATIC
   core/engine.cpp core/lane.cpp core/metrics.cpp core/robot_set.cpp core/jobs.cpp
   core/handlers/handler_table.cpp core/handlers/ping.cpp core/handlers/describe.cpp core/handlers/kinematics.cpp
-  core/handlers/kinetostatic.cpp core/handlers/constrained.cpp core/handlers/plan.cpp core/handlers/jobs.cpp)
+  core/handlers/kinetostatic.cpp core/handlers/constrained.cpp core/handlers/plan.cpp core/handlers/jobs.cpp
+  core/handlers/evaluate.cpp
+  core/jobs/make_job.cpp core/jobs/workspace_job.cpp core/jobs/calibrate_job.cpp core/jobs/backlash_job.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace
+# contimo::calibration: Ceres and the accuracy figures, no Ipopt.
+target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace contimo::calibration
                                            PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_service_core)
 

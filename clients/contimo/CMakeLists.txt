@@ -7,7 +7,7 @@ target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp)
 target_link_libraries(contimo_cli_core PUBLIC contimo::constrained CLI11::CLI11)
 
 # Calibration and accuracy commands (cmd_calibration.cpp): calibrate, calibrate-sample, evaluate, backlash.
-target_sources(contimo_cli_core PRIVATE cmd_calibration.cpp cmd_calibrate.cpp cmd_accuracy.cpp calib_svg.cpp)
+target_sources(contimo_cli_core PRIVATE cmd_calibration.cpp cmd_calibrate.cpp cmd_accuracy.cpp calib_svg.cpp stop_signal.cpp)
 target_link_libraries(contimo_cli_core PUBLIC contimo::calibration)
 
 add_executable(contimo main.cpp)
@@ -24,7 +24,7 @@ if(TARGET contimo::kinetostatic)
 endif()
 if(CONTIMO_BUILD_SERVICE)
   # Without --local, contimo asks contimod over DDS (the client library).
-  target_sources(contimo PRIVATE dds_backend.cpp)
+  target_sources(contimo PRIVATE dds_backend.cpp calibration_dds.cpp)
   target_link_libraries(contimo PRIVATE contimo::client nlohmann_json::nlohmann_json)
   target_compile_definitions(contimo PRIVATE CONTIMO_WITH_DDS)
   if(TARGET contimo::kinetostatic)

@@ -1,5 +1,7 @@
 // `contimo calibrate` and `contimo calibrate-sample`.
+#include <chrono>
 #include <ctime>
+#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -9,7 +11,9 @@
 #include "cmd_calibration.hpp"
 #include "cmd_plan.hpp"
 #include "contimo/calibration.hpp"
+#include "contimo/calibration_report.hpp"
 #include "contimo/calibration_sample.hpp"
+#include "stop_signal.hpp"
 #include "text_util.hpp"
 
 namespace contimo::cli {
@@ -27,42 +31,6 @@ std::string utc_now() {
   return buf;
 }
 
-json stats_json(const ErrorStats& s) {
-  return {{"count", s.count},
-          {"position_mean", s.position_mean},       {"position_max", s.position_max},
-          {"position_sigma", s.position_sigma},     {"position_rms", s.position_rms},
-          {"orientation_mean", s.orientation_mean}, {"orientation_max", s.orientation_max},
-          {"orientation_sigma", s.orientation_sigma}, {"orientation_rms", s.orientation_rms}};
-}
-
-json result_json(const std::string& robot, const CalibrationResult& r, const std::string& out) {
-  json j;
-  j["robot"] = robot;
-  j["command"] = "calibrate";
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  j["measurements"] = r.measurements;
-  j["sha256"] = r.measurements_sha256;
-  json fns = json::array();
-  for (const FunctionFit& f : r.functions)
-    fns.push_back({{"index", f.index}, {"formula", f.formula}, {"rms_test", f.rms_test}, {"rms_train", f.rms_train},
-                   {"usable", f.usable}, {"note", f.note}, {"reciprocal_condition", f.reciprocal_condition},
-                   {"iterations", f.iterations}, {"converged", f.converged}});
-  j["functions"] = fns;
-  j["selected_function"] = r.selected_function;
-  json params = json::array();
-  for (const ParameterEstimate& p : r.parameters)
-    params.push_back({{"name", p.name}, {"value", p.value}, {"std_error", p.std_error}, {"nominal", p.nominal}});
-  j["parameters"] = params;
-  j["unidentifiable"] = r.unidentifiable;
-  j["before"] = {{"train", stats_json(r.before_train)}, {"test", stats_json(r.before_test)}};
-  j["after"] = {{"train", stats_json(r.after_train)}, {"test", stats_json(r.after_test)}};
-  j["converged"] = r.converged;
-  j["iterations"] = r.iterations;
-  j["out"] = r.status == CalibrationStatus::ok ? out : "";
-  return j;
-}
-
 // Unit of a parameter by its name, for people.
 const char* unit(const std::string& name) {
   if (name.rfind("psi", 0) == 0 || name.rfind("theta", 0) == 0 || name.rfind("alpha", 0) == 0 || name.rfind("beta", 0) == 0)
@@ -71,71 +39,81 @@ const char* unit(const std::string& name) {
   return "m";
 }
 
-void print_text(const std::string& robot, const CalibrationResult& r, const Measurements& data, const std::string& out) {
-  std::cout << robot << " calibrate: " << to_string(r.status) << "\n";
-  if (!r.message.empty()) std::cout << "  " << r.message << "\n";
-  int train = 0, test = 0;
-  for (const PlanarRow& row : data.planar) (row.split == Split::train ? train : test) += 1;
-  for (const CdrRow& row : data.cdr) (row.split == Split::train ? train : test) += 1;
-  std::cout << "  measurements " << data.source << " (" << train << " train, " << test << " test rows; sha256 "
-            << data.sha256.substr(0, 16) << "...)\n";
-  if (!r.functions.empty()) {
+// From the report (calibration_report.hpp), so a daemon's answer prints as this process's.
+void print_text(const std::string& robot, const json& r, const std::string& out) {
+  const std::string status = r.at("status");
+  std::cout << robot << " calibrate: " << status << "\n";
+  if (!r.at("message").get<std::string>().empty()) std::cout << "  " << r.at("message").get<std::string>() << "\n";
+  std::cout << "  measurements " << r.at("measurements").get<std::string>() << " (" << r.at("rows").at("train").get<int>()
+            << " train, " << r.at("rows").at("test").get<int>() << " test rows; sha256 "
+            << r.at("sha256").get<std::string>().substr(0, 16) << "...)\n";
+  const int selected = r.at("selected_function");
+  if (!r.at("functions").empty()) {
     std::cout << "  step 1: Table I functions, RMS of the joints M_i on the test rows\n";
-    for (const FunctionFit& f : r.functions) {
-      std::cout << "   " << (f.index == r.selected_function ? "*" : " ") << fmt("%2.0f", f.index) << "  ";
-      std::string formula = f.formula;
+    for (const json& f : r.at("functions")) {
+      std::cout << "   " << (f.at("index").get<int>() == selected ? "*" : " ") << fmt("%2.0f", f.at("index").get<double>()) << "  ";
+      std::string formula = f.at("formula");
       formula.resize(std::max<std::size_t>(formula.size(), 58), ' ');
       std::cout << formula << " ";
-      if (f.rms_test > 0.0) std::cout << fmt("%7.3f mm", f.rms_test * 1e3);
+      const double rms = f.at("rms_test");
+      if (rms > 0.0) std::cout << fmt("%7.3f mm", rms * 1e3);
       else std::cout << "      -   ";
-      if (!f.note.empty()) std::cout << "  " << f.note;
+      if (!f.at("note").get<std::string>().empty()) std::cout << "  " << f.at("note").get<std::string>();
       std::cout << "\n";
     }
   }
-  if (!r.unidentifiable.empty()) {
+  if (!r.at("unidentifiable").empty()) {
     std::cout << "  unidentifiable:";
-    for (const auto& n : r.unidentifiable) std::cout << " " << n;
+    for (const auto& n : r.at("unidentifiable")) std::cout << " " << n.get<std::string>();
     std::cout << "\n";
   }
-  if (r.status != CalibrationStatus::ok && r.status != CalibrationStatus::not_converged) return;
+  if (status != "ok" && status != "not_converged") return;
   std::cout << "  parameters: value +- standard error (nominal)\n";
-  for (const ParameterEstimate& p : r.parameters)
-    std::cout << "    " << p.name << std::string(std::max(1, 12 - static_cast<int>(p.name.size())), ' ')
-              << fmt("%14.8g", p.value) << " +- " << fmt("%-10.3g", p.std_error) << " " << unit(p.name)
-              << (p.name[0] != 'k' ? "  (" + fmt("%.6g", p.nominal) + ")" : "") << "\n";
-  const bool planar = r.robot == RobotType::planar;
-  std::cout << "  platform errors          train: before     after     test: before     after\n";
-  auto line = [&](const char* name, double a, double b, double c, double d, double scale, const char* u) {
-    std::cout << "    " << name << fmt("%14.3f", a * scale) << fmt("%10.3f", b * scale) << fmt("%16.3f", c * scale)
-              << fmt("%10.3f", d * scale) << "  " << u << "\n";
-  };
-  const auto &bt = r.before_train, &at = r.after_train, &bs = r.before_test, &as = r.after_test;
-  line("position mean ", bt.position_mean, at.position_mean, bs.position_mean, as.position_mean, 1e3, "mm");
-  line("position max  ", bt.position_max, at.position_max, bs.position_max, as.position_max, 1e3, "mm");
-  line("position sigma", bt.position_sigma, at.position_sigma, bs.position_sigma, as.position_sigma, 1e3, "mm");
-  line("position RMS  ", bt.position_rms, at.position_rms, bs.position_rms, as.position_rms, 1e3, "mm");
-  if (planar) {
-    line("orient. mean  ", bt.orientation_mean, at.orientation_mean, bs.orientation_mean, as.orientation_mean, kDeg, "deg");
-    line("orient. max   ", bt.orientation_max, at.orientation_max, bs.orientation_max, as.orientation_max, kDeg, "deg");
-    line("orient. sigma ", bt.orientation_sigma, at.orientation_sigma, bs.orientation_sigma, as.orientation_sigma, kDeg, "deg");
-    line("orient. RMS   ", bt.orientation_rms, at.orientation_rms, bs.orientation_rms, as.orientation_rms, kDeg, "deg");
+  for (const json& p : r.at("parameters")) {
+    const std::string name = p.at("name");
+    std::cout << "    " << name << std::string(std::max(1, 12 - static_cast<int>(name.size())), ' ')
+              << fmt("%14.8g", p.at("value").get<double>()) << " +- " << fmt("%-10.3g", p.at("std_error").get<double>())
+              << " " << unit(name) << (name[0] != 'k' ? "  (" + fmt("%.6g", p.at("nominal").get<double>()) + ")" : "") << "\n";
   }
-  std::cout << "  " << r.iterations << " iterations, " << (r.converged ? "converged" : "NOT converged") << "\n";
-  if (r.status == CalibrationStatus::ok) std::cout << "  calibrated robot written to " << out << "\n";
+  std::cout << "  platform errors          train: before     after     test: before     after\n";
+  auto line = [&](const char* name, const char* key, double scale, const char* u) {
+    const auto v = [&](const char* when, const char* split) { return r.at(when).at(split).at(key).get<double>() * scale; };
+    std::cout << "    " << name << fmt("%14.3f", v("before", "train")) << fmt("%10.3f", v("after", "train"))
+              << fmt("%16.3f", v("before", "test")) << fmt("%10.3f", v("after", "test")) << "  " << u << "\n";
+  };
+  line("position mean ", "position_mean", 1e3, "mm");
+  line("position max  ", "position_max", 1e3, "mm");
+  line("position sigma", "position_sigma", 1e3, "mm");
+  line("position RMS  ", "position_rms", 1e3, "mm");
+  if (r.at("planar").get<bool>()) {
+    line("orient. mean  ", "orientation_mean", kDeg, "deg");
+    line("orient. max   ", "orientation_max", kDeg, "deg");
+    line("orient. sigma ", "orientation_sigma", kDeg, "deg");
+    line("orient. RMS   ", "orientation_rms", kDeg, "deg");
+  }
+  std::cout << "  " << r.at("iterations").get<int>() << " iterations, "
+            << (r.at("converged").get<bool>() ? "converged" : "NOT converged") << "\n";
+  if (status == "ok") std::cout << "  calibrated robot written to " << out << "\n";
 }
 
-int exit_status(CalibrationStatus s) {
-  switch (s) {
-    case CalibrationStatus::ok: return 0;
-    case CalibrationStatus::invalid_request: return 2;
-    default: return 1;
-  }
+// The fit in this process, as the daemon's calibrate job answers it (service/core/jobs/calibrate_job.cpp).
+json calibrate_here(const RobotDescription& nominal, const Measurements& data, const CalibrationOptions& options) {
+  std::atomic<bool>& stop = stop_requested();
+  const auto t0 = std::chrono::steady_clock::now();
+  const CalibrationResult r = calibrate(nominal, data, options, [&](double f) {
+    progress_line(f, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return !stop.load();
+  });
+  if (r.status == Status::cancelled) return nullptr;
+  json out = {{"report", calibration_report(r, data)}, {"before_pairs", pairs_json(r.before_pairs)},
+              {"after_pairs", pairs_json(r.after_pairs)}};
+  if (r.status == Status::ok) out["robot_file"] = calibrated_robot_json(r, utc_now());
+  return out;
 }
 
 }  // namespace
 
 int run_calibrate(const CalibrationCommands& c, const RobotChoice& choice) {
-  const RobotDescription nominal = chosen_robot(choice);
   CalibrationOptions options;
   if (c.function != "auto") {
     try {
@@ -147,20 +125,49 @@ int run_calibrate(const CalibrationCommands& c, const RobotChoice& choice) {
     }
   }
   options.orientation_weight = c.orientation_weight;
-  const Measurements data = read_measurements(c.measurements, nominal.type);
-  const CalibrationResult r = calibrate(nominal, data, options);
-  if (r.status == CalibrationStatus::ok) write_text(c.out, calibrated_robot_json(r, utc_now()));
-  if (!c.plot.empty() && !r.after_pairs.empty()) {
-    write_text(c.plot, error_vectors_svg(nominal.name + " calibration: platform errors (" + data.source + ")",
-                                         {{"before (" + nominal.name + " as given)", r.before_pairs},
-                                          {"after (function " + std::to_string(r.selected_function) + ")", r.after_pairs}}));
+  std::string robot;
+  json result;
+  if (choice.local) {
+    const RobotDescription nominal = chosen_robot(choice);
+    robot = nominal.name;
+    result = calibrate_here(nominal, read_measurements(c.measurements, nominal.type), options);
+  } else {
+    robot = remote_robot(choice);
+    result = choice.remote()->calibrate(robot, read_text_file(c.measurements), c.measurements, options.function,
+                                        options.orientation_weight, progress_line, &stop_requested());
   }
-  if (choice.json)
-    std::cout << result_json(nominal.name, r, c.out).dump() << std::endl;
-  else
-    print_text(nominal.name, r, data, c.out);
-  if (!c.plot.empty() && !choice.json && !r.after_pairs.empty()) std::cout << "  plot written to " << c.plot << "\n";
-  return exit_status(r.status);
+  if (result.is_null()) {
+    std::cerr << "\ncontimo: calibrate cancelled\n";
+    return 130;
+  }
+  if (isatty(STDERR_FILENO)) std::cerr << "\n";
+  const json& report = result.at("report");
+  const bool ok = report.at("status") == "ok";
+  if (ok) {
+    std::string file = result.at("robot_file").get<std::string>();
+    if (!c.name.empty()) {  // the file as calibrated_robot_json writes it, under another name
+      json f = json::parse(file);
+      f["name"] = c.name;
+      file = f.dump(2) + "\n";
+    }
+    write_text(c.out, file);
+  }
+  const std::vector<PoseError> after = pairs_of(result.value("after_pairs", json::array()));
+  if (!c.plot.empty() && !after.empty()) {
+    write_text(c.plot, error_vectors_svg(robot + " calibration: platform errors (" + report.at("measurements").get<std::string>() + ")",
+                                         {{"before (" + robot + " as given)", pairs_of(result.at("before_pairs"))},
+                                          {"after (function " + std::to_string(report.at("selected_function").get<int>()) + ")", after}}));
+  }
+  if (choice.json) {
+    json j = {{"robot", robot}, {"command", "calibrate"}};
+    j.update(report);
+    j["out"] = ok ? c.out : "";
+    std::cout << j.dump() << std::endl;
+  } else {
+    print_text(robot, report, c.out);
+  }
+  if (!c.plot.empty() && !choice.json && !after.empty()) std::cout << "  plot written to " << c.plot << "\n";
+  return ok ? 0 : 1;  // 1: refused (invalid_request: the message says why), not converged
 }
 
 int run_calibrate_sample(const CalibrationCommands& c, const RobotChoice& choice) {

@@ -25,6 +25,9 @@ void add_calibration_commands(CLI::App& app, CalibrationCommands& c) {
   c.calibrate->add_option("--orientation-weight", c.orientation_weight,
                           "planar step 2: metres per radian of orientation error (default: the platform radius r_p)");
   c.calibrate->add_option("--plot", c.plot, "Write an SVG of the platform error vectors before and after");
+  c.calibrate->add_option("--name", c.name,
+                          "The calibrated robot's name (default: the robot's own); another name lets one robot directory "
+                          "serve both, e.g. after a daemon's reload (SIGHUP)");
 
   c.sample = app.add_subcommand(
       "calibrate-sample",
@@ -71,6 +74,13 @@ void add_calibration_commands(CLI::App& app, CalibrationCommands& c) {
 RobotDescription chosen_robot(const RobotChoice& c) {
   if (c.robot.empty() && c.robot_file.empty()) throw CLI::RequiredError("--robot or --robot-file");
   return make_local_backend(c.robot_dir, c.robot_file)->describe(c.robot);
+}
+
+std::string remote_robot(const RobotChoice& c) {
+  if (!c.robot_file.empty()) throw CLI::ValidationError("--robot-file", "needs --local (the daemon serves its own robot directory)");
+  if (c.robot.empty()) throw CLI::RequiredError("--robot");
+  if (!c.remote) throw CLI::ValidationError("--local", "the daemon client is not available in this build; run with --local");
+  return c.robot;
 }
 
 void write_text(const std::string& path, const std::string& text) {

@@ -14,6 +14,7 @@
 #include "format.hpp"
 #include "text_util.hpp"
 #ifdef CONTIMO_WITH_DDS
+#include "calibration_dds.hpp"
 #include "dds_backend.hpp"
 #endif
 #ifdef CONTIMO_WITH_KINETOSTATIC
@@ -165,7 +166,14 @@ int main(int argc, char** argv) {
   }
 #endif
 
-  if (calibration.parsed()) return cli::run_calibration_command(calibration, {o.robot, o.robot_file, o.robot_dir, o.json});
+  if (calibration.parsed()) {
+    // calibrate-sample always runs here (it only writes a file); the rest asks the daemon unless --local.
+    cli::RobotChoice choice{o.robot, o.robot_file, o.robot_dir, o.json, o.local || calibration.sample->parsed(), {}};
+#ifdef CONTIMO_WITH_DDS
+    choice.remote = [&dds] { return cli::make_dds_calibration(dds); };
+#endif
+    return cli::run_calibration_command(calibration, choice);
+  }
 
   std::unique_ptr<cli::Backend> backend;
   try {

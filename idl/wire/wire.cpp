@@ -1,5 +1,6 @@
 #include "contimo_wire/wire.hpp"
 
+#include "contimo_wire/calibration_wire.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
@@ -43,6 +44,7 @@ const char* to_string(contimo_msgs::Operation op) {
     case contimo_msgs::OP_JOB_RESULT: return "job_result";
     case contimo_msgs::OP_JOB_CANCEL: return "job_cancel";
     case contimo_msgs::OP_JOB_FEEDBACK: return "job_feedback";
+    case contimo_msgs::OP_EVALUATE: return "evaluate";
   }
   return "unknown";
 }
@@ -101,7 +103,8 @@ std::optional<std::string> validate(const contimo_msgs::Request& r) {
   if (!r.load().empty() && r.load()[0].gravity_direction().size() > vector_length)
     return "load gravity_direction has more than 3 values (the IDL bound)";
   const auto op = static_cast<uint32_t>(r.op());
-  if (op >= static_cast<uint32_t>(contimo_msgs::OP_JOB_FEEDBACK)) return "unknown operation " + std::to_string(op);
+  if (op >= static_cast<uint32_t>(operation_count)) return "unknown operation " + std::to_string(op);
+  if (r.op() == contimo_msgs::OP_JOB_FEEDBACK) return "job_feedback is a reply's operation, never a request's";
   if (r.op() == contimo_msgs::OP_PING) return std::nullopt;
   if (r.robot().size() > max_robot_name_length)
     return "robot name is longer than " + std::to_string(max_robot_name_length) + " characters";
@@ -126,6 +129,8 @@ std::optional<std::string> validate(const contimo_msgs::Request& r) {
       return std::nullopt;
     case contimo_msgs::OP_JOB_START:
       return validate_job_goal(r);  // job_wire.cpp
+    case contimo_msgs::OP_EVALUATE:
+      return validate_evaluate(r);  // calibration_wire.cpp
     default:
       return std::nullopt;
   }

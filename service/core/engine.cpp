@@ -69,6 +69,29 @@ std::shared_ptr<const RobotSet> Engine::robot_set() const {
   return robots_;
 }
 
+Engine::Reload Engine::reload_robots() {
+  std::lock_guard<std::mutex> serial(reload_mutex_);
+  Reload out;
+  std::shared_ptr<const RobotSet> fresh;
+  try {
+    fresh = RobotSet::load(config_.robot_dir);  // off the lock: admission goes on with the old set meanwhile
+  } catch (const std::exception& e) {  // RobotFileError names the file and the problem
+    ++reload_failures_;
+    out.message = e.what();
+    out.robots = robot_set()->names();
+    return out;
+  }
+  {
+    std::lock_guard<std::mutex> lock(robots_mutex_);
+    robots_ = fresh;  // the old set lives on in the Work of requests and jobs still holding it
+  }
+  constrained_->reload_robots();
+  ++reloads_;
+  out.ok = true;
+  out.robots = fresh->names();
+  return out;
+}
+
 Lane* Engine::lane_of(const Handler& h) const {
   switch (h.where()) {
     case Where::intake: return nullptr;

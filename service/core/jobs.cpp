@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "contimo_service/caller.hpp"
+#include "contimo_service/job_kind.hpp"
 #include "contimo_service/robot_set.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/wire.hpp"
@@ -16,8 +17,8 @@ struct JobManager::Job {
   contimo_msgs::Request start;  // ids, robot and goal of the start request (feedback goes to its route)
   Route route;
   std::string participant;  // participant_hex of the starter: only it may cancel; its leaving cancels the job
-  WorkspaceRequest request;
-  std::unique_ptr<RobotModel> model;  // the job's own: solver models are not shared between threads
+  std::unique_ptr<JobKind> work;  // the kind's goal, its work and, once completed, its result
+  int32_t kind = contimo_msgs::JOB_WORKSPACE;
   Clock::time_point started = Clock::now();
   std::atomic<bool> cancel{false};
   std::atomic<bool> timed_out{false};
@@ -28,7 +29,6 @@ struct JobManager::Job {
   Clock::time_point finished{};
   double elapsed_s = 0.0;
   std::string message;
-  contimo_msgs::WorkspaceResultMsg result;  // packed (1 bit per cell): what is kept is 1/8 of the grid
   std::thread thread;
 };
 
@@ -54,13 +54,12 @@ std::shared_ptr<JobManager::Job> JobManager::find(std::uint64_t id) {
   return it == jobs_.end() ? nullptr : it->second;
 }
 
-void JobManager::describe(const Job& job, contimo_msgs::JobReply& out, bool with_result) const {
+void JobManager::describe(const Job& job, contimo_msgs::JobReply& out, bool /*with_result: submit() adds it*/) const {
   out.job_id(job.id);
-  out.kind(contimo_msgs::JOB_WORKSPACE);
+  out.kind(job.kind);
   out.state(job.state);
   out.progress(job.progress.load());
   out.elapsed_s(job.state == contimo_msgs::JOB_RUNNING ? seconds(Clock::now() - job.started) : job.elapsed_s);
-  if (with_result && job.state == contimo_msgs::JOB_COMPLETED) out.workspace({job.result});
 }
 
 void JobManager::submit(const Work& work, contimo_msgs::Reply& r) {
@@ -91,6 +90,9 @@ void JobManager::submit(const Work& work, contimo_msgs::Reply& r) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     describe(*job, jr, request.op() == contimo_msgs::OP_JOB_RESULT);
+    // A completed job's kind is never touched again by its thread (done, under this mutex): read it here.
+    if (request.op() == contimo_msgs::OP_JOB_RESULT && job->state == contimo_msgs::JOB_COMPLETED)
+      job->work->fill_result(jr, r);
     if (request.op() == contimo_msgs::OP_JOB_CANCEL && job->state == contimo_msgs::JOB_RUNNING)
       r.message("cancel requested: the job's final feedback says when it stopped");
     else if (job->state != contimo_msgs::JOB_RUNNING)
@@ -101,32 +103,18 @@ void JobManager::submit(const Work& work, contimo_msgs::Reply& r) {
 
 void JobManager::start(const Work& work, contimo_msgs::Reply& r) {
   const contimo_msgs::Request& request = work.request;
-  const RobotModel* robot = work.robots->find(request.robot());  // the jobs handler checked the robot
   auto job = std::make_shared<Job>();
   job->start = request;
   job->route = work.route;
   job->participant = participant_hex(work.route.writer_guid().guidPrefix);
-  job->request = wire::to_workspace(request.job()[0], robot->type());
-  job->request.threads = config_.threads;
-  const std::uint64_t cells = workspace_cells(*robot, job->request);
-  if (cells == 0 || cells > config_.max_cells) {
-    const double dims = robot->type() == RobotType::cdr ? 3.0 : 2.0;
-    // The hint must itself be accepted: the cell count is not exactly a power of the resolution (the grid rounds
-    // each axis), so step up from the estimate, rounded up to the micrometre the message prints, until it fits.
-    double coarser = job->request.resolution * std::pow(static_cast<double>(cells) / static_cast<double>(config_.max_cells), 1.0 / dims);
-    WorkspaceRequest probe = job->request;
-    for (int i = 0; i < 100; ++i) {
-      probe.resolution = coarser = std::ceil(coarser * 1e6) / 1e6;
-      const std::uint64_t n = workspace_cells(*robot, probe);
-      if (n > 0 && n <= config_.max_cells) break;
-      coarser *= 1.01;
-    }
-    set(r, wire::Code::invalid_request,
-        "job_start: a grid of " + std::to_string(cells) + " cells at " + std::to_string(job->request.resolution) +
-               " m is more than this daemon's limit of " + std::to_string(config_.max_cells) +
-               " cells; use a resolution of at least " + std::to_string(coarser) + " m");
+  job->kind = request.job()[0].kind();
+  PreparedJob prepared = make_job(work, config_);  // the kind checks its goal against this daemon (robot, limits)
+  if (!prepared.job) {
+    set(r, wire::Code::invalid_request, std::move(prepared.refusal));
     return;
   }
+  job->work = std::move(prepared.job);
+  job->start.motion_spec({});  // the goal (up to 64 KiB of measurements) is the kind's now; keep only the ids
   expire();
   std::unique_lock<std::mutex> lock(mutex_);
   if (stopped_) {
@@ -142,7 +130,6 @@ void JobManager::start(const Work& work, contimo_msgs::Reply& r) {
   }
   do job->id = ids_() >> 1;  // random, so ids are not guessable from one's own; 63 bits, never 0
   while (job->id == 0 || jobs_.count(job->id));
-  job->model = make_model(robot->description());
   jobs_.emplace(job->id, job);
   contimo_msgs::JobReply jr;
   describe(*job, jr, false);
@@ -162,7 +149,7 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
     r.sent_ns(job->start.sent_ns());
     contimo_msgs::JobReply jr;
     jr.job_id(job->id);
-    jr.kind(contimo_msgs::JOB_WORKSPACE);
+    jr.kind(job->kind);
     jr.state(state);
     jr.progress(job->progress.load());
     jr.elapsed_s(seconds(Clock::now() - job->started));
@@ -170,9 +157,9 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
     send_(job->route, r);
   };
   Clock::time_point last_sent{};
-  // analyse_workspace calls this at least every 0.25 s from this thread: feedback at most every period.
-  auto progress = [&](const WorkspaceProgress& p) {
-    job->progress.store(p.fraction());
+  // Every kind calls this from this thread: the time limit, and feedback at most every period.
+  auto progress = [&](double fraction) {
+    job->progress.store(std::clamp(fraction, 0.0, 1.0));
     const auto now = Clock::now();
     if (now - job->started > config_.max_duration && !job->cancel.load()) {
       job->timed_out.store(true);
@@ -182,24 +169,27 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
       last_sent = now;
       feedback(contimo_msgs::JOB_RUNNING, "");
     }
+    return !job->cancel.load();
   };
-  WorkspaceResult w = analyse_workspace(*job->model, job->request, &job->cancel, progress);
-  contimo_msgs::WorkspaceResultMsg packed;
+  std::string message;
+  Status status = Status::internal;
+  try {
+    status = job->work->run(progress, job->cancel, message);
+  } catch (const std::exception& e) {  // kinds do not throw; if one did, the daemon must not go with it
+    message = e.what();
+  }
   int32_t state = contimo_msgs::JOB_FAILED;
-  std::string message = w.message;
-  if (w.status == Status::ok) {
+  if (status == Status::ok) {
     state = contimo_msgs::JOB_COMPLETED;
-    wire::to_msg(w, packed);
     message.clear();
-  } else if (w.status == Status::cancelled && job->timed_out.load()) {
+  } else if (status == Status::cancelled && job->timed_out.load()) {
     message = "the job ran longer than this daemon's limit of " +
               std::to_string(config_.max_duration.count() / 1000) + " s";
-  } else if (w.status == Status::cancelled) {
+  } else if (status == Status::cancelled) {
     state = contimo_msgs::JOB_CANCELLED;
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    job->result = std::move(packed);
     job->message = message;
     job->elapsed_s = seconds(Clock::now() - job->started);
     job->finished = Clock::now();

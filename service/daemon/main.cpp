@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGHUP);  // reload the robot directory
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   c.engine.client_queue = std::min(c.engine.client_queue, c.engine.queue_capacity);
@@ -124,7 +125,22 @@ int main(int argc, char** argv) {
   std::cout << "contimod ready" << std::endl;  // one line for scripts that wait for start-up
 
   int sig = 0;
-  sigwait(&signals, &sig);
+  for (;;) {
+    sigwait(&signals, &sig);
+    if (sig != SIGHUP) break;
+    // On this thread, off the request path: requests keep being admitted (under the old set until the swap).
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto reload = service->engine().reload_robots();
+    std::string names;
+    for (const auto& r : reload.robots) names += (names.empty() ? "" : ",") + r;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (reload.ok)
+      spdlog::info("SIGHUP: robots reloaded in {:.1f} ms: robots=[{}] (reload {})", ms, names,
+                   service->engine().robot_reloads());
+    else
+      spdlog::error("SIGHUP: robot reload failed, still serving the previous robots=[{}]: {} (failed reloads: {})",
+                    names, reload.message, service->engine().robot_reload_failures());
+  }
   spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
   // SIGTERM always ends the process within 2 s. Fast DDS 2.9.1 can hang in its teardown (a reader that never
   // acknowledges: StatefulWriter::check_acked_status against delete_datareader); what is left then is only

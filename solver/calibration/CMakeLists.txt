@@ -14,14 +14,16 @@ add_library(contimo_calibration
   src/evaluation.cpp
   src/backlash.cpp
   src/sample.cpp
+  src/calibration_report.cpp
 )
 add_library(contimo::calibration ALIAS contimo_calibration)
 target_include_directories(contimo_calibration
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The models' internal headers (PlanarModel::joint_m, arc functions) are shared, not copied.
-target_link_libraries(contimo_calibration PUBLIC contimo::solver contimo::trajectory
-                      PRIVATE contimo_solver_internal Ceres::ceres nlohmann_json::nlohmann_json)
+# nlohmann_json is public: calibration_report.hpp hands out JSON.
+target_link_libraries(contimo_calibration PUBLIC contimo::solver contimo::trajectory nlohmann_json::nlohmann_json
+                      PRIVATE contimo_solver_internal Ceres::ceres)
 set_target_properties(contimo_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_calibration)
 # Internal headers for the feature's own tests.

@@ -24,7 +24,7 @@ void BM_CalibratePlanar189Poses13Functions(benchmark::State& state) {
   int iterations = 0;
   for (auto _ : state) {
     const CalibrationResult r = calibrate(nominal, data, CalibrationOptions{});
-    if (r.status != CalibrationStatus::ok || r.functions.size() != 13) state.SkipWithError(r.message.c_str());
+    if (r.status != Status::ok || r.functions.size() != 13) state.SkipWithError(r.message.c_str());
     iterations = r.iterations;
     benchmark::DoNotOptimize(r.after_test.position_rms);
   }
@@ -40,7 +40,7 @@ void BM_CalibrateCdr(benchmark::State& state) {
   const Measurements data = calibration_sample(nominal, o);
   for (auto _ : state) {
     const CalibrationResult r = calibrate(nominal, data, CalibrationOptions{});
-    if (r.status != CalibrationStatus::ok) state.SkipWithError(r.message.c_str());
+    if (r.status != Status::ok) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(r.after_test.position_rms);
   }
   state.counters["rows"] = static_cast<double>(data.cdr.size());

@@ -31,7 +31,7 @@ TEST(CdrCalibration, RecoversTheTruthAndReachesTheNoiseFloor) {
   const Measurements data = calibration_sample(nominal, o);
   ASSERT_GT(data.cdr.size(), 150u);
   const CalibrationResult r = calibrate(nominal, data, CalibrationOptions{});
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   const CdrParams& t = truth.cdr();
   const double truth_values[12] = {t.chain_inclination[0], t.azimuth[0], t.slider_offset[0], t.chain_inclination[1],
                                    t.azimuth[1],           t.slider_offset[1], t.chain_inclination[2], t.azimuth[2],

@@ -69,7 +69,7 @@ TEST(PlanarCalibration, TrueFamilyRecoversTheTruthWithinThreeStandardErrors) {
     CalibrationOptions o;
     o.function = 5;
     const CalibrationResult r = calibrate(c.nominal, c.data, o);
-    ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+    ASSERT_EQ(r.status, Status::ok) << r.message;
     EXPECT_TRUE(r.converged);
     EXPECT_EQ(r.parameters.size(), 3u * (2 + 3) + 6);
     for (const ParameterEstimate& p : r.parameters) {
@@ -84,7 +84,7 @@ TEST(PlanarCalibration, TrueFamilyRecoversTheTruthWithinThreeStandardErrors) {
 TEST(PlanarCalibration, AutoSelectionReachesTheNoiseFloorAndBeatsTheNominalModel) {
   const Case c = make_case(21);
   const CalibrationResult r = calibrate(c.nominal, c.data, CalibrationOptions{});
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   ASSERT_EQ(r.functions.size(), 13u);
   const double floor = test_rms(c.truth, c.data);  // the noise: what the true model scores on the measurements
   const double nominal = test_rms(c.nominal, c.data);
@@ -105,7 +105,7 @@ TEST(PlanarCalibration, AutoSelectionReachesTheNoiseFloorAndBeatsTheNominalModel
 TEST(PlanarCalibration, WrongFamiliesAreVisiblyWorseThanTheTrueOne) {
   const Case c = make_case(31);
   const CalibrationResult r = calibrate(c.nominal, c.data, CalibrationOptions{});
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   const auto rms = [&](int f) { return r.functions[static_cast<std::size_t>(f - 1)].rms_test; };
   EXPECT_GT(rms(1), 3.0 * rms(5));  // k0 dl: no offset, no root term
   EXPECT_GT(rms(2), 3.0 * rms(5));  // k0 + k1 dl: no root term
@@ -116,7 +116,7 @@ TEST(PlanarCalibration, WrongFamiliesAreVisiblyWorseThanTheTrueOne) {
 TEST(PlanarCalibration, LnFamiliesAreExcludedWhenDisplacementsAreNotPositive) {
   const Case c = make_case(41);
   const CalibrationResult r = calibrate(c.nominal, c.data, CalibrationOptions{});
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   for (int f : {10, 11, 12, 13}) {
     const FunctionFit& fit = r.functions[static_cast<std::size_t>(f - 1)];
     EXPECT_FALSE(fit.usable);
@@ -134,20 +134,20 @@ TEST(PlanarCalibration, ProgressIsReportedAndCancelStops) {
     seen.push_back(f);
     return true;
   });
-  ASSERT_EQ(r.status, CalibrationStatus::ok);
+  ASSERT_EQ(r.status, Status::ok);
   ASSERT_GE(seen.size(), 14u);
   for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
   EXPECT_EQ(seen.back(), 1.0);
   int calls = 0;
   const CalibrationResult cancelled = calibrate(c.nominal, c.data, o, [&](double) { return ++calls < 3; });
-  EXPECT_EQ(cancelled.status, CalibrationStatus::cancelled);
+  EXPECT_EQ(cancelled.status, Status::cancelled);
   EXPECT_EQ(calls, 3);
 }
 
 TEST(PlanarCalibration, CalibratedFileLoadsAndAnswersLikeTheResult) {
   const Case c = make_case(61);
   const CalibrationResult r = calibrate(c.nominal, c.data, CalibrationOptions{});
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   const std::string text = calibrated_robot_json(r, "2026-01-01T00:00:00Z");
   const RobotDescription d = parse_robot_description(text, "calibrated.json");
   ASSERT_TRUE(d.calibration);

@@ -37,7 +37,7 @@ TEST(CalibrationRefusals, FewerRowsThanUnknowns) {
   CalibrationOptions o;
   o.function = 5;  // 5 unknowns per chain: l_C, psi, k0, k1, k2
   const CalibrationResult r = calibrate(d.nominal, d.m, o);
-  EXPECT_EQ(r.status, CalibrationStatus::refused);
+  EXPECT_EQ(r.status, Status::invalid_request);
   EXPECT_THAT(r.message, HasSubstr("too few rows: chain 1 has 4 train rows"));
 }
 
@@ -45,7 +45,7 @@ TEST(CalibrationRefusals, NoJointColumnsForStepOne) {
   Data d;
   for (PlanarRow& r : d.m.planar) r.m = {};
   const CalibrationResult r = calibrate(d.nominal, d.m, CalibrationOptions{});
-  EXPECT_EQ(r.status, CalibrationStatus::refused);
+  EXPECT_EQ(r.status, Status::invalid_request);
   EXPECT_THAT(r.message, HasSubstr("step 1 needs the tracked joint positions M_i"));
 }
 
@@ -58,11 +58,11 @@ TEST(CalibrationRefusals, RankDeficientDataNamesTheUnidentifiableParameters) {
   CalibrationOptions o;
   o.function = 2;
   const CalibrationResult r = calibrate(d.nominal, d.m, o);
-  EXPECT_EQ(r.status, CalibrationStatus::refused);
+  EXPECT_EQ(r.status, Status::invalid_request);
   EXPECT_THAT(r.message, HasSubstr("rank-deficient Jacobian"));
   EXPECT_FALSE(r.unidentifiable.empty());
   const CalibrationResult a = calibrate(d.nominal, d.m, CalibrationOptions{});  // auto: every family fails
-  EXPECT_EQ(a.status, CalibrationStatus::refused);
+  EXPECT_EQ(a.status, Status::invalid_request);
   EXPECT_THAT(a.message, HasSubstr("no Table I function can be determined"));
   EXPECT_FALSE(a.unidentifiable.empty());
 }
@@ -72,7 +72,7 @@ TEST(CalibrationRefusals, AnIllConditionedFamilyIsFlaggedNotFatal) {
   CalibrationOptions o;
   o.ill_conditioned = 1e-5;  // families 8 and 9 (six and seven root terms) fall below it on these data
   const CalibrationResult r = calibrate(d.nominal, d.m, o);
-  ASSERT_EQ(r.status, CalibrationStatus::ok) << r.message;
+  ASSERT_EQ(r.status, Status::ok) << r.message;
   const FunctionFit& f9 = r.functions[8];
   EXPECT_FALSE(f9.usable);
   EXPECT_THAT(f9.note, HasSubstr("ill-conditioned"));
@@ -83,10 +83,10 @@ TEST(CalibrationRefusals, AnIllConditionedFamilyIsFlaggedNotFatal) {
 TEST(CalibrationRefusals, WrongRobotTypeAndAutoWithoutTestRows) {
   Data d;
   const RobotDescription cdr = load_robot_file(test::robot_path("cdr"));
-  EXPECT_EQ(calibrate(cdr, d.m, CalibrationOptions{}).status, CalibrationStatus::invalid_request);
+  EXPECT_EQ(calibrate(cdr, d.m, CalibrationOptions{}).status, Status::invalid_request);
   for (PlanarRow& r : d.m.planar) r.split = Split::train;
   const CalibrationResult r = calibrate(d.nominal, d.m, CalibrationOptions{});
-  EXPECT_EQ(r.status, CalibrationStatus::refused);
+  EXPECT_EQ(r.status, Status::invalid_request);
   EXPECT_THAT(r.message, HasSubstr("needs test rows"));
 }
 

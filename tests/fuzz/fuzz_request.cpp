@@ -9,6 +9,7 @@
 #include "contimo/trajectory.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo_idl/guarded_types.hpp"
+#include "contimo_wire/calibration_wire.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
@@ -50,7 +51,8 @@ void refusal_round_trip(const contimo_msgs::Request& r, const std::string& messa
 void convert_valid(const contimo_msgs::Request& r) {
   // What validate() promises the engine (which then indexes input/seed and the sections without checks).
   CONTIMO_FUZZ_CHECK(wire::valid_client_id(r.client_id()));
-  CONTIMO_FUZZ_CHECK(static_cast<uint32_t>(r.op()) < static_cast<uint32_t>(contimo_msgs::OP_JOB_FEEDBACK));
+  CONTIMO_FUZZ_CHECK(static_cast<uint32_t>(r.op()) < static_cast<uint32_t>(wire::operation_count) &&
+                     r.op() != contimo_msgs::OP_JOB_FEEDBACK);
   const bool kinetostatic = r.model() == contimo_msgs::MODEL_KINETOSTATIC;
   switch (r.op()) {
     case contimo_msgs::OP_PING:
@@ -101,8 +103,25 @@ void convert_valid(const contimo_msgs::Request& r) {
       if (kinetostatic) CONTIMO_FUZZ_CHECK(spec.model == MotionModel::kinetostatic);
       return;
     }
+    case contimo_msgs::OP_EVALUATE: {
+      wire::EvaluateInput in;  // validate() parsed it: parsing again must agree
+      CONTIMO_FUZZ_CHECK(!wire::parse_evaluate_input(r.motion_spec(), &in) && !in.measurements.empty());
+      return;
+    }
     case contimo_msgs::OP_JOB_START: {
       CONTIMO_FUZZ_CHECK(!r.job().empty());
+      if (r.job()[0].kind() == contimo_msgs::JOB_CALIBRATE) {
+        wire::CalibrateGoal g;
+        CONTIMO_FUZZ_CHECK(!wire::parse_calibrate_goal(r.motion_spec(), &g));
+        CONTIMO_FUZZ_CHECK(g.function >= 0 && g.function <= 13 && std::isfinite(g.orientation_weight));
+        return;
+      }
+      if (r.job()[0].kind() == contimo_msgs::JOB_BACKLASH) {
+        wire::BacklashGoal g;
+        CONTIMO_FUZZ_CHECK(!wire::parse_backlash_goal(r.motion_spec(), &g));
+        CONTIMO_FUZZ_CHECK(g.resolution >= wire::min_backlash_resolution && std::isfinite(g.phi));
+        return;
+      }
       // JobManager::start: the goal for the robot's type, then the grid size against the daemon's cell limit.
       for (const RobotModel* m : {fuzz::robots().cdr.get(), fuzz::robots().planar.get()}) {
         const WorkspaceRequest w = wire::to_workspace(r.job()[0], m->type());

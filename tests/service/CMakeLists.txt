@@ -207,3 +207,15 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"
      "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
+
+# Calibration over the daemon (issue 12): calibrate/backlash jobs and evaluate against `contimo --local`, owner-only
+# cancel, malformed and oversized measurement files, SIGHUP reloading the robot directory. Domains 233..250.
+add_executable(test_service_e2e_calibration test_e2e_calibration.cpp)
+target_link_libraries(test_service_e2e_calibration PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_service_e2e_calibration PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>" CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+add_dependencies(test_service_e2e_calibration contimod contimo contimo-ipopt-worker)
+contimo_target_options(test_service_e2e_calibration)
+gtest_discover_tests(test_service_e2e_calibration DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service;calibration" TIMEOUT 120 RUN_SERIAL TRUE
+                     ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")

@@ -82,6 +82,9 @@ class Constrained final : public ConstrainedHandler {
   int ipopt_workers() const override { return pool_ ? pool_->size() : 0; }
   std::uint64_t ipopt_restarts() const override { return pool_ ? pool_->restarts() : 0; }
   void expire() override { warm_.expire(); }
+  void reload_robots() override {
+    if (pool_) pool_->reload_robots();
+  }
 
  private:
   HandlerContext c_;

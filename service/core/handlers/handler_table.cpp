@@ -17,6 +17,7 @@ HandlerId handler_for(const contimo_msgs::Request& r) {
     case contimo_msgs::OP_JOB_START:
     case contimo_msgs::OP_JOB_RESULT:
     case contimo_msgs::OP_JOB_CANCEL: return HandlerId::jobs;
+    case contimo_msgs::OP_EVALUATE: return HandlerId::evaluate;
     case contimo_msgs::OP_JOB_FEEDBACK: break;  // a reply's operation: wire::validate refuses it in a request
   }
   return HandlerId::count;
@@ -37,6 +38,7 @@ HandlerTable make_handlers(HandlerContext c) {
   t[static_cast<std::size_t>(HandlerId::constrained)] = make_constrained_handler(c);
   t[static_cast<std::size_t>(HandlerId::plan)] = make_plan_handler(c);
   t[static_cast<std::size_t>(HandlerId::jobs)] = make_jobs_handler(c);
+  t[static_cast<std::size_t>(HandlerId::evaluate)] = make_evaluate_handler(c);
   return t;
 }
 

@@ -31,6 +31,7 @@ std::unique_ptr<Handler> make_kinematics_handler(HandlerContext context);
 std::unique_ptr<Handler> make_kinetostatic_handler(HandlerContext context);
 std::unique_ptr<Handler> make_plan_handler(HandlerContext context);
 std::unique_ptr<Handler> make_jobs_handler(HandlerContext context);
+std::unique_ptr<Handler> make_evaluate_handler(HandlerContext context);
 
 //! The constrained-IK handler, with what the engine reports of its Ipopt pool.
 class ConstrainedHandler : public Handler {
@@ -38,6 +39,7 @@ class ConstrainedHandler : public Handler {
   virtual int ipopt_workers() const = 0;
   virtual std::uint64_t ipopt_restarts() const = 0;
   virtual void expire() = 0;  //!< idle warm starts
+  virtual void reload_robots() = 0;  //!< the workers load the robot directory again (IpoptPool::reload_robots)
 };
 std::unique_ptr<ConstrainedHandler> make_constrained_handler(HandlerContext context);
 

@@ -155,6 +155,8 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
   const auto t0 = Clock::now();
   PoolReply reply;
   Slot* slot = nullptr;
+  bool stale = false;
+  std::uint64_t generation = 0;
   {
     std::unique_lock<std::mutex> lock(mutex_);
     auto free_slot = [&]() -> Slot* {
@@ -175,6 +177,8 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
       return reply;
     }
     slot->busy = true;
+    stale = slot->generation != generation_;
+    generation = generation_;
   }
   auto release = [&] {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -182,6 +186,19 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
     idle_.notify_all();
   };
   Slot& s = *slot;
+  // A worker started before the last reload_robots() has the old robots: it is retired (idle, so nothing is
+  // lost) and started again below. Not counted as a restart: nothing failed.
+  if (stale && s.pid > 0) {
+    retire(s, true);
+    try {
+      spawn(s);
+    } catch (const std::exception& e) {  // the slot (pid -1) is started again at its next use
+      reply.status = Status::internal;
+      reply.message = std::string("no constrained-IK worker after the robot reload: ") + e.what();
+      release();
+      return reply;
+    }
+  }
   // A worker that died while idle (or whose replacement failed) is replaced before use.
   if (s.pid <= 0 || ::waitpid(s.pid, nullptr, WNOHANG) == s.pid) {
     if (s.pid > 0) ++exits_;
@@ -199,6 +216,7 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
       return reply;
     }
   }
+  s.generation = generation;  // only this thread touches a busy slot
   std::string body;
   int r = protocol::write_frame(s.fd, protocol::encode_request(robot, request, fault)) ? 1 : 0;
   if (r == 1) r = protocol::read_frame(s.fd, body, deadline);
@@ -224,6 +242,11 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
   reply.round_trip_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   release();
   return reply;
+}
+
+void IpoptPool::reload_robots() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++generation_;
 }
 
 PoolCounters IpoptPool::counters() const {

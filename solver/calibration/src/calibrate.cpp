@@ -13,20 +13,9 @@ namespace contimo {
 CalibrationResult calibrate_cdr(const RobotDescription& nominal, const Measurements& data,
                                 const CalibrationOptions& options, const CalibrationProgress& progress);
 
-const char* to_string(CalibrationStatus s) {
-  switch (s) {
-    case CalibrationStatus::ok: return "ok";
-    case CalibrationStatus::refused: return "refused";
-    case CalibrationStatus::not_converged: return "not_converged";
-    case CalibrationStatus::cancelled: return "cancelled";
-    case CalibrationStatus::invalid_request: return "invalid_request";
-  }
-  return "unknown";
-}
-
 namespace {
 
-CalibrationResult finish(CalibrationResult r, CalibrationStatus s, std::string message) {
+CalibrationResult finish(CalibrationResult r, Status s, std::string message) {
   r.status = s;
   r.message = std::move(message);
   return r;
@@ -51,21 +40,21 @@ CalibrationResult calibrate_planar(const RobotDescription& nominal, const Measur
     (row.split == Split::train ? train : test) += 1;
     with_joints += row.split == Split::train && (row.m[0] || row.m[1] || row.m[2]);
   }
-  if (train == 0) return finish(r, CalibrationStatus::refused, "the measurements have no train rows");
+  if (train == 0) return finish(r, Status::invalid_request, "the measurements have no train rows");
   if (with_joints == 0)
-    return finish(r, CalibrationStatus::refused,
+    return finish(r, Status::invalid_request,
                   "step 1 needs the tracked joint positions M_i (columns m1x,m1y,m2x,m2y,m3x,m3y) on train rows; "
                   "no train row has them");
   if (options.function == 0 && test == 0)
-    return finish(r, CalibrationStatus::refused,
+    return finish(r, Status::invalid_request,
                   "choosing the Table I function (--function auto) needs test rows; give test rows or a function");
   if (options.function < 0 || options.function > actuation::kFamilies)
-    return finish(r, CalibrationStatus::invalid_request, "function must be 0 (auto) or 1..13");
+    return finish(r, Status::invalid_request, "function must be 0 (auto) or 1..13");
 
   // Step 1 for every family (Table I's analogue).
   std::vector<std::array<planar_fit::ChainFit, 3>> chains(actuation::kFamilies + 1);
   for (int f = 1; f <= actuation::kFamilies; ++f) {
-    if (progress && !progress((f - 1) / 15.0)) return finish(r, CalibrationStatus::cancelled, "cancelled");
+    if (progress && !progress((f - 1) / 15.0)) return finish(r, Status::cancelled, "cancelled");
     r.functions.push_back(planar_fit::fit_function(p, rows, f, options, chains[static_cast<std::size_t>(f)]));
   }
   int selected = options.function;
@@ -86,7 +75,7 @@ CalibrationResult calibrate_planar(const RobotDescription& nominal, const Measur
             if (std::find(r.unidentifiable.begin(), r.unidentifiable.end(), w) == r.unidentifiable.end())
               r.unidentifiable.push_back(w);
       }
-      return finish(r, CalibrationStatus::refused, "step 1: no Table I function can be determined from these data:" + why);
+      return finish(r, Status::invalid_request, "step 1: no Table I function can be determined from these data:" + why);
     }
   } else {
     const FunctionFit& f = r.functions[static_cast<std::size_t>(selected - 1)];
@@ -95,20 +84,20 @@ CalibrationResult calibrate_planar(const RobotDescription& nominal, const Measur
     const bool deficient = fc[0].rank_deficient || fc[1].rank_deficient || fc[2].rank_deficient;
     for (const auto& c : fc) r.unidentifiable.insert(r.unidentifiable.end(), c.weak.begin(), c.weak.end());
     if (!fitted || deficient || (!f.usable && f.note.find("increase") != std::string::npos))
-      return finish(r, CalibrationStatus::refused, "step 1, function " + std::to_string(selected) + ": " + f.note);
+      return finish(r, Status::invalid_request, "step 1, function " + std::to_string(selected) + ": " + f.note);
   }
   r.selected_function = selected;
   const FunctionFit& chosen = r.functions[static_cast<std::size_t>(selected - 1)];
   r.parameters = chosen.parameters;
 
   // Step 2 on the platform poses, with step 1 fixed.
-  if (progress && !progress(13.0 / 15.0)) return finish(r, CalibrationStatus::cancelled, "cancelled");
+  if (progress && !progress(13.0 / 15.0)) return finish(r, Status::cancelled, "cancelled");
   RobotDescription d = nominal;
   d.params = planar_fit::with_step1(p, selected, chains[static_cast<std::size_t>(selected)]);
   const planar_fit::Step2 s2 = planar_fit::fit_platform(d, rows, options);
   if (!s2.ok) {
     r.unidentifiable = s2.weak;
-    return finish(r, CalibrationStatus::refused, s2.message);
+    return finish(r, Status::invalid_request, s2.message);
   }
   PlanarParams& dp = std::get<PlanarParams>(d.params);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -135,9 +124,9 @@ CalibrationResult calibrate_planar(const RobotDescription& nominal, const Measur
   if (!chosen.usable) msg = "function " + std::to_string(selected) + " was given although flagged: " + chosen.note;
   if (!ok_after) msg += std::string(msg.empty() ? "" : "; ") + "forward kinematics did not assemble for some rows";
   if (!r.converged)
-    return finish(r, CalibrationStatus::not_converged,
+    return finish(r, Status::not_converged,
                   "the least-squares fits stopped before convergence (" + std::to_string(r.iterations) + " iterations)");
-  return finish(r, CalibrationStatus::ok, msg);
+  return finish(r, Status::ok, msg);
 }
 
 }  // namespace
@@ -148,7 +137,7 @@ CalibrationResult calibrate(const RobotDescription& nominal, const Measurements&
   CalibrationResult r;
   r.robot = nominal.type;
   if (data.robot != nominal.type)
-    return finish(r, CalibrationStatus::invalid_request,
+    return finish(r, Status::invalid_request,
                   std::string("the measurements are for a ") + contimo::to_string(data.robot) + " robot, the robot '" +
                       nominal.name + "' is a " + contimo::to_string(nominal.type));
   CalibrationResult out = nominal.type == RobotType::planar ? calibrate_planar(nominal, data, options, progress)

@@ -66,7 +66,7 @@ CalibrationResult calibrate_cdr(const RobotDescription& nominal, const Measureme
                                 const CalibrationOptions& options, const CalibrationProgress& progress) {
   CalibrationResult r;
   r.robot = RobotType::cdr;
-  r.status = CalibrationStatus::refused;
+  r.status = Status::invalid_request;
   std::vector<const CdrRow*> train;
   for (const CdrRow& row : data.cdr)
     if (row.split == Split::train) train.push_back(&row);
@@ -77,7 +77,7 @@ CalibrationResult calibrate_cdr(const RobotDescription& nominal, const Measureme
     return r;
   }
   if (progress && !progress(0.0)) {
-    r.status = CalibrationStatus::cancelled;
+    r.status = Status::cancelled;
     r.message = "cancelled";
     return r;
   }
@@ -142,7 +142,7 @@ CalibrationResult calibrate_cdr(const RobotDescription& nominal, const Measureme
   split_stats(r.before_pairs, r.pair_splits, r.before_train, r.before_test);
   split_stats(r.after_pairs, r.pair_splits, r.after_train, r.after_test);
   if (progress) progress(1.0);
-  r.status = r.converged ? CalibrationStatus::ok : CalibrationStatus::not_converged;
+  r.status = r.converged ? Status::ok : Status::not_converged;
   r.message = r.converged ? "" : "the fit stopped before convergence (" + std::to_string(r.iterations) + " iterations)";
   return r;
 }

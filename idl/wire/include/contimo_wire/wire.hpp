@@ -27,7 +27,9 @@ int code_index(int32_t code);
 const char* to_string(contimo_msgs::Operation op);
 //! "ping", "ik", "fk", "describe", "plan", "job_start", ... -> operation; nullopt otherwise.
 std::optional<contimo_msgs::Operation> parse_operation(const std::string& name);
-inline constexpr int operation_count = 9;  //!< OP_PING .. OP_JOB_FEEDBACK
+//!< OP_PING .. OP_EVALUATE (OP_JOB_FEEDBACK, 8, is a reply's only). Sizes the daemon's per-operation metrics.
+inline constexpr int operation_count = 10;
+static_assert(contimo_msgs::OP_EVALUATE + 1 == operation_count, "an appended operation: raise operation_count");
 
 //! Limits checked before any solve.
 inline constexpr std::size_t max_id_length = 128;

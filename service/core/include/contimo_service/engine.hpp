@@ -48,6 +48,19 @@ class Engine {
   //! rest shutting_down, joins the threads, cancels the jobs. Idempotent.
   void stop();
 
+  //! What a reload did (SIGHUP): the new set's robots, or why the directory did not load.
+  struct Reload {
+    bool ok = false;
+    std::string message;               //!< the RobotFileError (file and problem) when not ok
+    std::vector<std::string> robots;   //!< the set served afterwards (the old one when not ok)
+  };
+  //! Loads the robot directory again and swaps the new set in for new requests; requests in flight keep the set
+  //! they were admitted under. A directory that fails to load (any file) keeps the previous set served. The
+  //! Ipopt workers restart one by one at their next use, so they load it too. Thread-safe; never throws.
+  Reload reload_robots();
+  std::uint64_t robot_reloads() const { return reloads_.load(); }          //!< successful reloads
+  std::uint64_t robot_reload_failures() const { return reload_failures_.load(); }
+
   //! The robot set new requests are admitted under (requests in flight keep theirs).
   std::shared_ptr<const RobotSet> robot_set() const;
   std::vector<std::string> robots() const { return robot_set()->names(); }
@@ -79,6 +92,8 @@ class Engine {
   ReplySink& sink_;
   mutable std::mutex robots_mutex_;  // guards the pointer only; the set itself is immutable
   std::shared_ptr<const RobotSet> robots_;
+  std::mutex reload_mutex_;  // one reload at a time (a second SIGHUP while loading waits)
+  std::atomic<std::uint64_t> reloads_{0}, reload_failures_{0};
 
   std::atomic<bool> stopping_{false};
   std::atomic<int> in_flight_{0};

@@ -1,5 +1,6 @@
 #pragma once
-//! Long-running jobs (workspace analysis) with the goal/feedback/result/cancel pattern. Each running job has
+//! Long-running jobs (workspace analysis, calibration, backlash map: one JobKind each, job_kind.hpp) with the
+//! goal/feedback/result/cancel pattern. Each running job has
 //! its own thread; at most `max_running` run at once (more: overloaded). Progress goes to the client as
 //! OP_JOB_FEEDBACK replies on the start request's route; finished results are kept for `ttl`, at most
 //! `max_kept` of them, for OP_JOB_RESULT. Thread-safe; start/result/cancel never block on a job.

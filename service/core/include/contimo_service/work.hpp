@@ -27,6 +27,7 @@ enum class HandlerId : std::size_t {
   constrained,   //!< ik with a constrained section (Ipopt worker processes)
   plan,
   jobs,          //!< job_start, job_result, job_cancel
+  evaluate,      //!< accuracy from measurements (ISO 9283, path)
   count
 };
 inline constexpr std::size_t handler_count = static_cast<std::size_t>(HandlerId::count);

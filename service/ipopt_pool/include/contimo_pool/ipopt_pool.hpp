@@ -60,6 +60,11 @@ class IpoptPool {
   PoolReply solve(const std::string& robot, const ConstrainedIkRequest& request, Clock::time_point deadline,
                   const std::string& fault = "");
 
+  //! The robot directory changed (the daemon reloaded it on SIGHUP): every worker is restarted, one at a time at
+  //! its next use while idle (a busy one finishes its solve first), so it loads the directory again. Requests in
+  //! flight are not disturbed; the first request on each worker afterwards pays its start (tens of ms).
+  void reload_robots();
+
   PoolCounters counters() const;
   std::uint64_t restarts() const { return restarts_.load(); }
   int size() const { return static_cast<int>(slots_.size()); }
@@ -73,6 +78,7 @@ class IpoptPool {
   struct Slot {
     int pid = -1, fd = -1;
     bool busy = false;
+    std::uint64_t generation = 0;  // the robot directory's generation the worker loaded
   };
   void spawn(Slot& s);      // starts a worker and waits for its ready frame; throws on failure
   enum class Fault { died, hang, bad_reply };
@@ -84,6 +90,7 @@ class IpoptPool {
   mutable std::mutex mutex_;
   std::condition_variable idle_;
   bool stopping_ = false;
+  std::uint64_t generation_ = 0;  // raised by reload_robots(); under mutex_
   std::atomic<std::uint64_t> solved_{0}, restarts_{0}, crashes_{0}, exits_{0}, hangs_{0}, bad_replies_{0};
 };
 

@@ -5,7 +5,7 @@
 //!
 //!   const Measurements data = read_measurements("m.csv", RobotType::planar);
 //!   CalibrationResult r = calibrate(load_robot_file("planar.json"), data, {});
-//!   if (r.status == CalibrationStatus::ok) write(calibrated_robot_json(r));
+//!   if (r.status == Status::ok) write(calibrated_robot_json(r));
 //!
 //! Never throws for bad data: the status and message say what is wrong. A job may pass `progress`, called with
 //! a fraction in [0, 1]; returning false cancels the run (status cancelled) at the next fit.
@@ -20,14 +20,10 @@
 
 namespace contimo {
 
-enum class CalibrationStatus {
-  ok = 0,
-  refused = 1,        //!< the data cannot determine the parameters (too few rows, no joints, rank deficiency)
-  not_converged = 2,  //!< the solver stopped without convergence; the result is not written
-  cancelled = 3,
-  invalid_request = 4,  //!< wrong robot type for the data, bad options
-};
-const char* to_string(CalibrationStatus s);
+// The status is the one contimo::Status (types.hpp), so a daemon job reports it as it is:
+//   ok; invalid_request: the data cannot determine the parameters (too few rows, no joints, rank deficiency: the
+//   message says which and why), or the data are for another robot type, or the options are bad;
+//   not_converged: the solver stopped without convergence (the result is not written); cancelled.
 
 struct CalibrationOptions {
   int function = 0;                 //!< planar step 1: 0 = auto (the best usable Table I family on test rows), 1..13
@@ -60,7 +56,7 @@ struct FunctionFit {
 };
 
 struct CalibrationResult {
-  CalibrationStatus status = CalibrationStatus::invalid_request;
+  Status status = Status::invalid_request;
   std::string message;
   RobotType robot = RobotType::planar;
   std::vector<FunctionFit> functions;          //!< planar: all 13 families
