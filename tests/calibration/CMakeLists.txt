@@ -17,10 +17,10 @@ gtest_discover_tests(contimo_calibration_tests PROPERTIES LABELS "calibration" D
 add_test(NAME cli.calibration_e2e
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_e2e.sh $<TARGET_FILE:contimo> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 add_test(NAME cli.backlash_map
-         COMMAND contimo backlash --robot planar --steps-per-rev 2048 --min-steps 6,8,10 --resolution 0.004
+         COMMAND contimo --local backlash --robot planar --steps-per-rev 2048 --min-steps 6,8,10 --resolution 0.004
                  --out ${CMAKE_CURRENT_BINARY_DIR}/backlash.csv)
 set_tests_properties(cli.backlash_map PROPERTIES PASS_REGULAR_EXPRESSION "largest position error [0-9.]+ mm at")
-add_test(NAME cli.backlash_needs_motors COMMAND contimo backlash --robot planar --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
+add_test(NAME cli.backlash_needs_motors COMMAND contimo --local backlash --robot planar --out ${CMAKE_CURRENT_BINARY_DIR}/none.csv)
 set_tests_properties(cli.backlash_needs_motors PROPERTIES PASS_REGULAR_EXPRESSION "has no motor parameters")
 set_tests_properties(cli.calibration_e2e cli.backlash_map cli.backlash_needs_motors PROPERTIES LABELS "calibration;cli")
 

@@ -20,6 +20,7 @@
 #include "contimo/trajectory.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo_idl/guarded_types.hpp"
+#include "contimo_wire/calibration_wire.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
@@ -188,6 +189,23 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   r = base(contimo_msgs::OP_JOB_CANCEL, "", id++);
   r.job_id(7);
   put("job_cancel", r);
+  // Calibration (calibration_wire.hpp): the goals as JSON in motion_spec.
+  const std::string csv = "split,dl1,dl2,dl3,m1x,m1y,m2x,m2y,m3x,m3y,x,y,phi\ntrain,0.001,0.002,0,,,,,,,0.01,0,0\n";
+  r = base(contimo_msgs::OP_JOB_START, "planar", id++);
+  contimo_msgs::JobGoal calibrate;
+  calibrate.kind(contimo_msgs::JOB_CALIBRATE);
+  r.job({calibrate});
+  r.motion_spec(wire::calibrate_goal_json({csv, "m.csv", 5, 0.02}));
+  put("job_start_calibrate", r);
+  r = base(contimo_msgs::OP_JOB_START, "planar", id++);
+  contimo_msgs::JobGoal backlash;
+  backlash.kind(contimo_msgs::JOB_BACKLASH);
+  r.job({backlash});
+  r.motion_spec(wire::backlash_goal_json({0.1, 0.004, MotorParams{2048, {6, 8, 10}}}));
+  put("job_start_backlash", r);
+  r = base(contimo_msgs::OP_EVALUATE, "planar", id++);
+  r.motion_spec(wire::evaluate_input_json({"target,x_cmd,y_cmd,phi_cmd,x,y,phi\na,0,0,0,0.001,0,0\n", "p.csv", ""}));
+  put("evaluate", r);
 
   // Refused ones (each a branch of validate()).
   r = base(contimo_msgs::OP_IK, "cdr", id++);

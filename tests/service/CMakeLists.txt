@@ -209,7 +209,7 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
 
 # Calibration over the daemon (issue 12): calibrate/backlash jobs and evaluate against `contimo --local`, owner-only
-# cancel, malformed and oversized measurement files, SIGHUP reloading the robot directory. Domains 233..250.
+# cancel, malformed and oversized measurement files, SIGHUP reloading the robot directory. Domains 220..229 (Fast DDS ends at 232).
 add_executable(test_service_e2e_calibration test_e2e_calibration.cpp)
 target_link_libraries(test_service_e2e_calibration PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_service_e2e_calibration PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"

@@ -1,4 +1,4 @@
-// End to end, real processes on loopback (one DDS domain per test, 233..250): calibration over contimod.
+// End to end, real processes on loopback (one DDS domain per test, 220..229): calibration over contimod.
 // calibrate and backlash as jobs, evaluate as a request, each answering as `contimo --local` does; a calibrate job
 // cancelled by its owner only; a malformed CSV refused with file:line:column; SIGHUP reloading the robot
 // directory while a client keeps sending ik, and a broken file keeping the previous robots served.
@@ -31,7 +31,9 @@ using test_support::client_options;
 using test_support::Process;
 using test_support::run_command;
 
-int test_domain() { return test_support::test_domain(233, 18); }  // 233..250: no other e2e test uses them
+// 220..229. The brief asked for 233..250, but Fast DDS's default port mapping (7400 + 250 d) ends at domain 232
+// (contimod refuses more); 220..229 is shared only with test_e2e_constrained and test_churn (RUN_SERIAL).
+int test_domain() { return test_support::test_domain(220, 10); }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p);
