@@ -189,7 +189,22 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   r = base(contimo_msgs::OP_JOB_CANCEL, "", id++);
   r.job_id(7);
   put("job_cancel", r);
-  // Calibration (calibration_wire.hpp): the goals as JSON in motion_spec.
+
+  // Refused ones (each a branch of validate()).
+  r = base(contimo_msgs::OP_IK, "cdr", id++);
+  r.input({0.0, std::numeric_limits<double>::quiet_NaN(), -0.2});
+  put("refused_nan", r);
+  r = base(contimo_msgs::OP_IK, "cdr", id++);
+  r.client_id("bad id/with slash");
+  r.input({0.0, 0.0, -0.2});
+  put("refused_client_id", r);
+  r = base(contimo_msgs::OP_JOB_FEEDBACK, "cdr", id++);
+  put("refused_op", r);
+  r = base(contimo_msgs::OP_FK, "cdr", id++);
+  r.input({0.3, 0.3, 0.3});
+  r.load({contimo_msgs::LoadSpec{}});
+  put("refused_load_cc", r);
+  // Calibration (calibration_wire.hpp), last so the seeds above keep their request ids: the goals as JSON in motion_spec.
   const std::string csv = "split,dl1,dl2,dl3,m1x,m1y,m2x,m2y,m3x,m3y,x,y,phi\ntrain,0.001,0.002,0,,,,,,,0.01,0,0\n";
   r = base(contimo_msgs::OP_JOB_START, "planar", id++);
   contimo_msgs::JobGoal calibrate;
@@ -206,21 +221,6 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   r = base(contimo_msgs::OP_EVALUATE, "planar", id++);
   r.motion_spec(wire::evaluate_input_json({"target,x_cmd,y_cmd,phi_cmd,x,y,phi\na,0,0,0,0.001,0,0\n", "p.csv", ""}));
   put("evaluate", r);
-
-  // Refused ones (each a branch of validate()).
-  r = base(contimo_msgs::OP_IK, "cdr", id++);
-  r.input({0.0, std::numeric_limits<double>::quiet_NaN(), -0.2});
-  put("refused_nan", r);
-  r = base(contimo_msgs::OP_IK, "cdr", id++);
-  r.client_id("bad id/with slash");
-  r.input({0.0, 0.0, -0.2});
-  put("refused_client_id", r);
-  r = base(contimo_msgs::OP_JOB_FEEDBACK, "cdr", id++);
-  put("refused_op", r);
-  r = base(contimo_msgs::OP_FK, "cdr", id++);
-  r.input({0.3, 0.3, 0.3});
-  r.load({contimo_msgs::LoadSpec{}});
-  put("refused_load_cc", r);
   (void)cdr;
   (void)planar;
 }

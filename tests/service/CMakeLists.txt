@@ -141,6 +141,12 @@ target_link_libraries(test_service_guarded_types PRIVATE contimo::idl GTest::gte
 contimo_target_options(test_service_guarded_types)
 gtest_discover_tests(test_service_guarded_types DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 60)
 
+# The calibrate/backlash goals and the evaluate input through wire::validate (calibration_wire.hpp).
+add_executable(test_service_calibration_wire test_calibration_wire.cpp)
+target_link_libraries(test_service_calibration_wire PRIVATE contimo::wire GTest::gtest_main)
+contimo_target_options(test_service_calibration_wire)
+gtest_discover_tests(test_service_calibration_wire DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "service;calibration" TIMEOUT 30)
+
 # Churn, discovery and soak (RUN_SERIAL: each starts a daemon and measures timing). The 10^6-request soak is a
 # DISABLED_ gtest, registered once more below as its own CTest test with the label soak, which deploy/setup.sh
 # test (CI) excludes: run it with `ctest -L soak` (about 1-2 minutes).
