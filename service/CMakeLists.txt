@@ -3,7 +3,7 @@
 # processes (handlers/constrained.cpp); jobs run on threads of their own (jobs.cpp). Neither links Ipopt: the
 # daemon cannot run it in-process.
 add_library(contimo_service_core STATIC
-  core/engine.cpp core/lane.cpp core/metrics.cpp core/robot_set.cpp core/jobs.cpp
+  core/engine.cpp core/lane.cpp core/metrics.cpp core/robot_set.cpp core/robot_snapshots.cpp core/jobs.cpp
   core/handlers/handler_table.cpp core/handlers/ping.cpp core/handlers/describe.cpp core/handlers/kinematics.cpp
   core/handlers/kinetostatic.cpp core/handlers/constrained.cpp core/handlers/plan.cpp core/handlers/jobs.cpp
   core/handlers/evaluate.cpp

@@ -22,6 +22,13 @@ Engine::Engine(EngineConfig config, ReplySink& sink)
   });
   handlers_ = make_handlers(HandlerContext{config_, cache_, *jobs_});
   constrained_ = static_cast<ConstrainedHandler*>(&handler(HandlerId::constrained));
+  if (constrained_->ipopt_workers() > 0) {
+    // Running workers loaded --robot-dir just now, as the set did; a replacement loads the set's own copies.
+    try {
+      constrained_->set_robot_dir(snapshots_.take(*robots_));
+    } catch (const std::exception&) {  // no temporary directory: replacements read --robot-dir as before
+    }
+  }
 
   const auto serve = [this](std::size_t thread, const Work& w, contimo_msgs::Reply& r) {
     handler(w.handler).handle(thread, w, r);
@@ -85,7 +92,11 @@ Engine::Reload Engine::reload_robots() {
     std::lock_guard<std::mutex> lock(robots_mutex_);
     robots_ = fresh;  // the old set lives on in the Work of requests and jobs still holding it
   }
-  constrained_->reload_robots();
+  try {
+    constrained_->reload_robots(snapshots_.take(*fresh));
+  } catch (const std::exception& e) {  // no copy: the workers keep the previous robots; the daemon says so
+    out.message = std::string("the Ipopt workers keep the previous robots (no copy of the new files: ") + e.what() + ")";
+  }
   ++reloads_;
   out.ok = true;
   out.robots = fresh->names();

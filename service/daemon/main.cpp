@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
     for (const auto& r : reload.robots) names += (names.empty() ? "" : ",") + r;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (reload.ok)
-      spdlog::info("SIGHUP: robots reloaded in {:.1f} ms: robots=[{}] (reload {})", ms, names,
-                   service->engine().robot_reloads());
+      spdlog::info("SIGHUP: robots reloaded in {:.1f} ms: robots=[{}] (reload {}){}{}", ms, names,
+                   service->engine().robot_reloads(), reload.message.empty() ? "" : "; ", reload.message);
     else
       spdlog::error("SIGHUP: robot reload failed, still serving the previous robots=[{}]: {} (failed reloads: {})",
                     names, reload.message, service->engine().robot_reload_failures());

@@ -270,22 +270,37 @@ TEST(CalibrationE2E, ABrokenFileOnSighupKeepsThePreviousRobotsServed) {
   fs::copy_file(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / "planar.json", robots / "planar.json");
   const std::string log = s / "contimod.log";
   std::string command = "exec";
-  for (const auto& a : test_support::contimod_args(domain, "info", {"--ipopt-workers", "0", "--robot-dir", robots.string()}))
+  for (const auto& a : test_support::contimod_args(domain, "info", {"--ipopt-workers", "1", "--robot-dir", robots.string()}))
     command += " '" + a + "'";
   Process daemon({"/bin/sh", "-c", command + " 2>" + log});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  auto wait_for_log = [&](const std::string& text) {
+    const auto end = Clock::now() + Ms(5000);
+    while (read_file(log).find(text) == std::string::npos && Clock::now() < end) std::this_thread::sleep_for(Ms(20));
+    return read_file(log);
+  };
+  // A good reload first: the Ipopt worker is then due to restart at its next use.
+  fs::copy_file(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / "cdr.json", robots / "cdr.json");
+  daemon.signal(SIGHUP);
+  EXPECT_NE(wait_for_log("robots reloaded").find("robots=[cdr,planar] (reload 1)"), std::string::npos) << read_file(log);
   std::ofstream(robots / "broken.json") << "{\"name\": \"broken\", \"type\": ";
   daemon.signal(SIGHUP);
-  const auto end = Clock::now() + Ms(5000);
-  while (read_file(log).find("robot reload failed") == std::string::npos && Clock::now() < end)
-    std::this_thread::sleep_for(Ms(20));
-  const std::string text = read_file(log);
-  EXPECT_NE(text.find("robot reload failed, still serving the previous robots=[planar]"), std::string::npos) << text;
+  const std::string text = wait_for_log("robot reload failed");
+  EXPECT_NE(text.find("robot reload failed, still serving the previous robots=[cdr,planar]"), std::string::npos) << text;
   EXPECT_NE(text.find("broken.json"), std::string::npos) << text;  // the file that failed is named
-  EXPECT_EQ(robots_listed(c), std::vector<std::string>{"planar"});
+  EXPECT_EQ(robots_listed(c), (std::vector<std::string>{"cdr", "planar"}));
   const client::Result ik = c.ik("planar", IkRequest{Vec3(0.02, -0.01, 0.05), std::nullopt});
   EXPECT_TRUE(ik.ok()) << ik.message;
+  // The restarting worker loads the served set's files, not the directory with the broken one.
+  ConstrainedIkRequest q;
+  q.target = Vec3(0.02, -0.01, 0.05);
+  q.policy = ConstrainedPolicy::always;
+  client::CallOptions o;
+  o.timeout = Ms(10000);
+  o.deadline = std::chrono::microseconds(5'000'000);
+  const client::Result con = c.constrained_ik("planar", q, o);
+  EXPECT_TRUE(con.ok()) << wire::to_string(con.code) << ": " << con.message;
   EXPECT_TRUE(daemon.running());  // a SIGHUP never ends the daemon
 }
 

@@ -82,8 +82,11 @@ class Constrained final : public ConstrainedHandler {
   int ipopt_workers() const override { return pool_ ? pool_->size() : 0; }
   std::uint64_t ipopt_restarts() const override { return pool_ ? pool_->restarts() : 0; }
   void expire() override { warm_.expire(); }
-  void reload_robots() override {
-    if (pool_) pool_->reload_robots();
+  void reload_robots(const std::string& dir) override {
+    if (pool_) pool_->reload_robots(dir);
+  }
+  void set_robot_dir(const std::string& dir) override {
+    if (pool_) pool_->set_robot_dir(dir);
   }
 
  private:

@@ -39,7 +39,9 @@ class ConstrainedHandler : public Handler {
   virtual int ipopt_workers() const = 0;
   virtual std::uint64_t ipopt_restarts() const = 0;
   virtual void expire() = 0;  //!< idle warm starts
-  virtual void reload_robots() = 0;  //!< the workers load the robot directory again (IpoptPool::reload_robots)
+  //! The workers restart on the robot files in `dir` (IpoptPool::reload_robots) / start there after a crash.
+  virtual void reload_robots(const std::string& dir) = 0;
+  virtual void set_robot_dir(const std::string& dir) = 0;
 };
 std::unique_ptr<ConstrainedHandler> make_constrained_handler(HandlerContext context);
 

@@ -33,6 +33,7 @@ std::string IpoptPool::default_worker_path() {
 
 IpoptPool::IpoptPool(PoolConfig config) : config_(std::move(config)) {
   if (config_.worker_path.empty()) config_.worker_path = default_worker_path();
+  robot_dir_ = config_.robot_dir;
   if (config_.workers < 1) throw std::runtime_error("ipopt pool: at least one worker is needed");
   slots_.resize(static_cast<std::size_t>(config_.workers));
   try {
@@ -79,7 +80,12 @@ void IpoptPool::spawn(Slot& s) {
   posix_spawn_file_actions_adddup2(&fa, sv[1], 0);
   posix_spawn_file_actions_adddup2(&fa, sv[1], 1);
   std::vector<std::string> args{config_.worker_path};
-  if (!config_.robot_dir.empty()) args.insert(args.end(), {"--robot-dir", config_.robot_dir});
+  std::string dir;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // never held by spawn's callers
+    dir = robot_dir_;
+  }
+  if (!dir.empty()) args.insert(args.end(), {"--robot-dir", dir});
   if (config_.allow_fault_injection) args.emplace_back("--allow-fault-injection");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -244,9 +250,15 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
   return reply;
 }
 
-void IpoptPool::reload_robots() {
+void IpoptPool::reload_robots(const std::string& robot_dir) {
   std::lock_guard<std::mutex> lock(mutex_);
+  robot_dir_ = robot_dir;
   ++generation_;
+}
+
+void IpoptPool::set_robot_dir(const std::string& robot_dir) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  robot_dir_ = robot_dir;
 }
 
 PoolCounters IpoptPool::counters() const {

@@ -17,6 +17,7 @@
 #include "contimo_service/lane.hpp"
 #include "contimo_service/metrics.hpp"
 #include "contimo_service/robot_set.hpp"
+#include "contimo_service/robot_snapshots.hpp"
 #include "contimo_service/warm_cache.hpp"
 
 namespace contimo::service {
@@ -92,7 +93,8 @@ class Engine {
   ReplySink& sink_;
   mutable std::mutex robots_mutex_;  // guards the pointer only; the set itself is immutable
   std::shared_ptr<const RobotSet> robots_;
-  std::mutex reload_mutex_;  // one reload at a time (a second SIGHUP while loading waits)
+  std::mutex reload_mutex_;  // one reload at a time (a second SIGHUP while loading waits); guards snapshots_
+  RobotSnapshots snapshots_;  // the served set's files, where the Ipopt workers load theirs
   std::atomic<std::uint64_t> reloads_{0}, reload_failures_{0};
 
   std::atomic<bool> stopping_{false};

@@ -60,10 +60,12 @@ class IpoptPool {
   PoolReply solve(const std::string& robot, const ConstrainedIkRequest& request, Clock::time_point deadline,
                   const std::string& fault = "");
 
-  //! The robot directory changed (the daemon reloaded it on SIGHUP): every worker is restarted, one at a time at
-  //! its next use while idle (a busy one finishes its solve first), so it loads the directory again. Requests in
+  //! The robots changed (the daemon reloaded them on SIGHUP) and are now in `robot_dir`: every worker is
+  //! restarted there, one at a time at its next use while idle (a busy one finishes its solve first). Requests in
   //! flight are not disturbed; the first request on each worker afterwards pays its start (tens of ms).
-  void reload_robots();
+  void reload_robots(const std::string& robot_dir);
+  //! Where workers started from now on load their robots (a replacement after a crash too); running ones stay.
+  void set_robot_dir(const std::string& robot_dir);
 
   PoolCounters counters() const;
   std::uint64_t restarts() const { return restarts_.load(); }
@@ -91,6 +93,7 @@ class IpoptPool {
   std::condition_variable idle_;
   bool stopping_ = false;
   std::uint64_t generation_ = 0;  // raised by reload_robots(); under mutex_
+  std::string robot_dir_;         // what spawn() passes (--robot-dir); under mutex_
   std::atomic<std::uint64_t> solved_{0}, restarts_{0}, crashes_{0}, exits_{0}, hangs_{0}, bad_replies_{0};
 };
 
