@@ -101,6 +101,8 @@ int run_evaluate(const CalibrationCommands& c, const RobotChoice& choice) {
   const std::string text = read_text_file(c.measurements);
   if (!choice.local) {
     const std::string robot = remote_robot(choice);
+    if (c.plan.empty() && evaluation_layout(text) == "path")  // the usage error --local gives, before any round trip
+      throw CLI::ValidationError("--plan", "path rows (t,x,y,phi) need --plan SPEC, the motion they followed");
     const std::string spec = c.plan.empty() ? "" : read_text_file(c.plan);
     return print_evaluation(c, choice, robot, choice.remote()->evaluate(robot, text, c.measurements, spec));
   }

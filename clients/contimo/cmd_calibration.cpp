@@ -12,8 +12,9 @@ namespace contimo::cli {
 void add_calibration_commands(CLI::App& app, CalibrationCommands& c) {
   c.calibrate = app.add_subcommand(
       "calibrate",
-      "Fit the robot's model to measurements (this process; planar: the planar paper's two steps (section III-B) over the\n"
-      "13 Table I functions; CDR: its geometry). Writes a robot file every command accepts (--robot-file).");
+      "Fit the robot's model to measurements (a daemon job, or this process with --local; planar: the planar paper's two\n"
+      "steps (section III-B) over the 13 Table I functions; CDR: its geometry). Writes a robot file every command accepts\n"
+      "(--robot-file), or one the daemon serves once it is in its robot directory and contimod got SIGHUP.");
   c.calibrate->add_option("--measurements", c.measurements,
                           "CSV with a header row, SI units, angles in rad. planar: split,dl1,dl2,dl3,m1x,m1y,m2x,m2y,"
                           "m3x,m3y,x,y,phi (m* may be empty); cdr: split,q1,q2,q3,x,y,z. split is train or test")
@@ -52,7 +53,7 @@ void add_calibration_commands(CLI::App& app, CalibrationCommands& c) {
 
   c.evaluate = app.add_subcommand(
       "evaluate",
-      "Accuracy from measurements (planar). Pose rows target,x_cmd,y_cmd,phi_cmd,x,y,phi (a repeated target =\n"
+      "Accuracy from measurements (planar; a daemon request, or this process with --local). Pose rows target,x_cmd,y_cmd,phi_cmd,x,y,phi (a repeated target =\n"
       "repeated measurements): ISO 9283 AP and RP, repeatability as 2 sigma, accuracy mean/max/sigma/RMS, also as\n"
       "% of l_C. Path rows t,x,y,phi with --plan SPEC: path accuracy against the planned samples at the same times.");
   c.evaluate->add_option("--measurements", c.measurements, "The pose or path CSV")->required();
@@ -61,8 +62,9 @@ void add_calibration_commands(CLI::App& app, CalibrationCommands& c) {
 
   c.backlash = app.add_subcommand(
       "backlash",
-      "Eq. 10 of the planar paper over the workspace: dx = |J| 2 pi r_act n_S / n_spr per cell, as CSV and an SVG heat map\n"
-      "(beside the CSV) with the maximum marked. Motors from the robot file (actuation.motor) or the options.");
+      "Eq. 10 of the planar paper over the workspace (a daemon job, or this process with --local): dx = |J| 2 pi r_act n_S /\n"
+      "n_spr per cell, as CSV and an SVG heat map (beside the CSV) with the maximum marked. Motors from the robot file\n"
+      "(actuation.motor) or the options.");
   c.backlash->add_option("--out", c.out, "The CSV to write (x,y,phi,dx,dy,dphi,position_error,near_singular)")->required();
   c.backlash->add_option("--phi", c.phi, "Platform orientation [rad]")->capture_default_str();
   c.backlash->add_option("--resolution", c.resolution, "Grid step [m]")->check(CLI::Range(1e-4, 0.1))->capture_default_str();

@@ -68,6 +68,8 @@ PreparedJob make_calibrate_job(const Work& work, const JobConfig&) {
     data = parse_measurements(goal.measurements, goal.source, nominal.type);
   } catch (const MeasurementError& e) {  // "file:line:column: problem"
     return {nullptr, std::string("job_start (calibrate): ") + e.what()};
+  } catch (const std::exception& e) {  // on the intake thread: whatever a peer's text provokes is a refusal
+    return {nullptr, std::string("job_start (calibrate): the measurements cannot be read: ") + e.what()};
   }
   CalibrationOptions options;
   options.function = goal.function;
