@@ -52,7 +52,7 @@ class Engine {
   //! What a reload did (SIGHUP): the new set's robots, or why the directory did not load.
   struct Reload {
     bool ok = false;
-    std::string message;               //!< the RobotFileError (file and problem) when not ok
+    std::string message;               //!< not ok: the RobotFileError (file and problem); ok: a note, if any
     std::vector<std::string> robots;   //!< the set served afterwards (the old one when not ok)
   };
   //! Loads the robot directory again and swaps the new set in for new requests; requests in flight keep the set
