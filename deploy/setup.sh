@@ -7,10 +7,13 @@
 #   deploy/setup.sh test       ... then run the whole test suite through CTest
 #   deploy/setup.sh bench      ... then run the solver benchmarks
 #   deploy/setup.sh --sanitize test   the same in an ASan/UBSan build (folder build-asan)
-#   deploy/setup.sh --tsan test       the same in a ThreadSanitizer build (folder build-tsan)
+#   deploy/setup.sh --tsan test       the service's ThreadSanitizer suite (label tsan; folder build-tsan, builds
+#                                     only what that suite runs: target contimo_tsan_suite)
 #   deploy/setup.sh --no-service ...  leave out the DDS daemon and clients (solver, features and CLI only)
 #   deploy/setup.sh --fuzz packages   also install clang-14 and libFuzzer's runtime (deploy/fuzz.sh builds and runs)
 #   deploy/setup.sh packages          install the Debian packages only
+# Compiler output is cached with ccache (content-hashed, so a hit is the same object a compile would give);
+# CONTIMO_CCACHE=0 turns it off. The cache is shared by every clone and build folder of this user.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -22,11 +25,12 @@ cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
 sanitizer_flags=(-DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG")
 action=build
 fuzz=0
+tsan=0
 
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build=${CONTIMO_BUILD_DIR:-$root/build-asan}; cmake_args+=(-DCONTIMO_SANITIZE=ON -DCONTIMO_BUILD_BENCHMARKS=OFF "${sanitizer_flags[@]}") ;;
-    --tsan) build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF "${sanitizer_flags[@]}") ;;
+    --tsan) tsan=1; build=${CONTIMO_BUILD_DIR:-$root/build-tsan}; cmake_args+=(-DCONTIMO_TSAN=ON -DCONTIMO_BUILD_BENCHMARKS=OFF "${sanitizer_flags[@]}") ;;
     --werror) cmake_args+=(-DCONTIMO_WERROR=ON) ;;
     --no-service) cmake_args+=(-DCONTIMO_BUILD_SERVICE=OFF) ;;
     --fuzz) fuzz=1 ;;
@@ -46,7 +50,7 @@ packages=(
   coinor-libipopt-dev liblapack-dev libblas-dev libgfortran-12-dev
   libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  procps iproute2
+  procps iproute2 ccache
 )
 # Fuzzing only (deploy/fuzz.sh): libFuzzer ships with clang's runtime libraries, which the GCC build never needs;
 # kept off the main list so a plain set-up does not pull in a second compiler.
@@ -75,13 +79,20 @@ fi
 
 # --- configure and build ---------------------------------------------------------------------------------------
 jobs=$(nproc 2>/dev/null || echo 2)
+if [ "${CONTIMO_CCACHE:-1}" != 0 ] && command -v ccache >/dev/null; then
+  cmake_args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Paths relative to the clone and no working directory in the hash: a fresh clone elsewhere hits the cache.
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
+fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   say "configuring $build"
   cmake -S "$root" -B "$build" "${cmake_args[@]}" >/dev/null
 fi
 say "building ($jobs jobs)"
 # pipefail: a failed build fails the pipeline; the filter's own "nothing left to print" (grep exit 1) does not.
-if ! cmake --build "$build" -j "$jobs" -- --no-print-directory |
+targets=()
+[ "$tsan" = 1 ] && targets=(--target contimo_tsan_suite)
+if ! cmake --build "$build" -j "$jobs" "${targets[@]}" -- --no-print-directory |
      { grep -vE '^\[ *[0-9]+%\] (Built target|Building|Linking)' || true; }; then
   echo "setup.sh: build failed (the compiler's messages are above)" >&2
   exit 1
@@ -98,6 +109,9 @@ case "$action" in
     ;;
   test)
     say "running the test suite"
+    if [ "$tsan" = 1 ]; then
+      cd "$build" && exec ctest --output-on-failure -j "$jobs" --timeout 300 -L '^tsan$'
+    fi
     # Label soak (the 10^6-request soak, minutes) only when asked: ctest -L soak in the build folder.
     cd "$build" && exec ctest --output-on-failure -j "$jobs" --timeout 300 -LE '^soak$'
     ;;

@@ -192,6 +192,13 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "foreach(t IN LISTS test_service_engine_constrained_TESTS test_service_e2e_constrained_TESTS)\n"
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;constrained\")\n"
      "endforeach()\n"
+     # The ThreadSanitizer suite (deploy/setup.sh --tsan test, run by CI): the engine and its lanes with a fake
+     # transport (jobs included), the fair queue, and the daemon with real clients. Not the constrained tests: their
+     # Ipopt worker processes, instrumented too, ran past the tests' deadlines (deadline_exceeded, no race
+     # report: 6 of 18 failed on this 2-core VM under load), and the lanes they use are the engine tests' Lane.
+     "foreach(t IN LISTS test_service_engine_TESTS test_service_fair_queue_TESTS test_service_e2e_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;tsan\")\n"
+     "endforeach()\n"
      # Hostile peers; the isolation and type-object ones are security findings too.
      "foreach(t IN LISTS test_service_hostile_TESTS)\n"
      "  if(t MATCHES \"Spoof|Eavesdrop|JobCancel|IdleReply|TypeAnnounced|Malformed|Oversized|PastTheirIdlBound|BadEnum\")\n"
@@ -207,3 +214,10 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"
      "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
+
+# What the ThreadSanitizer suite (label tsan) needs, so a TSan build compiles only that (CI time): the test
+# programs, the daemon and its Ipopt worker, and the clients the e2e tests start.
+if(CONTIMO_TSAN)
+  add_custom_target(contimo_tsan_suite DEPENDS test_service_engine test_service_fair_queue test_service_e2e
+                    contimod contimo-ipopt-worker contimo_check_client)
+endif()
