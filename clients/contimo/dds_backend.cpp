@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "contimo_client/client.hpp"
-#include "contimo_wire/job_wire.hpp"
 #include "dds_errors.hpp"
 
 namespace contimo::cli {
@@ -46,10 +45,10 @@ class DdsBackend final : public Backend {
       failed.message = job.message;
       throw service_failure(failed);
     }
-    if (job.state == contimo_msgs::JOB_COMPLETED && job.workspace) return std::move(*job.workspace);
+    if (job.state == client::JobState::completed && job.workspace) return std::move(*job.workspace);
     WorkspaceResult w;
-    w.outcome = job.state == contimo_msgs::JOB_CANCELLED ? WorkspaceOutcome::cancelled : WorkspaceOutcome::invalid_request;
-    w.message = std::string("the daemon's job ") + wire::job_state_name(job.state) +
+    w.outcome = job.state == client::JobState::cancelled ? WorkspaceOutcome::cancelled : WorkspaceOutcome::invalid_request;
+    w.message = std::string("the daemon's job ") + (job.state ? wire::to_string(*job.state) : "unknown") +
                 (job.message.empty() ? "" : ": " + job.message);
     return w;
   }
@@ -98,30 +97,30 @@ class DdsBackend final : public Backend {
   client::CallOptions call_;
 };
 
-nlohmann::json status_json(const contimo_msgs::ServiceStatus& s) {
+nlohmann::json status_json(const client::ServiceStatus& s) {
   nlohmann::json j;
-  j["instance_id"] = s.instance_id();
-  j["version"] = s.version();
-  j["uptime_s"] = s.uptime_s();
-  j["robots"] = s.robots();
-  j["workers"] = s.workers();
-  j["queue_capacity"] = s.queue_capacity();
-  j["queue_depth"] = s.queue_depth();
-  j["in_flight"] = s.in_flight();
-  j["received"] = s.received();
-  j["shutting_down"] = s.shutting_down();
-  j["ipopt_workers"] = s.ipopt_workers();
-  j["ipopt_restarts"] = s.ipopt_restarts();
-  j["jobs_running"] = s.jobs_running();
-  j["jobs_kept"] = s.jobs_kept();
+  j["instance_id"] = s.instance_id;
+  j["version"] = s.version;
+  j["uptime_s"] = s.uptime_s;
+  j["robots"] = s.robots;
+  j["workers"] = s.workers;
+  j["queue_capacity"] = s.queue_capacity;
+  j["queue_depth"] = s.queue_depth;
+  j["in_flight"] = s.in_flight;
+  j["received"] = s.received;
+  j["shutting_down"] = s.shutting_down;
+  j["ipopt_workers"] = s.ipopt_workers;
+  j["ipopt_restarts"] = s.ipopt_restarts;
+  j["jobs_running"] = s.jobs_running;
+  j["jobs_kept"] = s.jobs_kept;
   nlohmann::json counts = nlohmann::json::object();
-  for (const auto& c : s.counts())
-    counts[c.op()][wire::to_string(static_cast<Code>(c.status()))] = c.count();
+  for (const auto& c : s.counts)
+    counts[c.op][wire::to_string(c.status)] = c.count;
   j["counts"] = counts;
   nlohmann::json lat = nlohmann::json::object();
-  for (const auto& l : s.latency())
-    lat[l.op()] = {{"samples", l.samples()}, {"p50_us", l.p50_us()}, {"p90_us", l.p90_us()},
-                   {"p99_us", l.p99_us()}, {"max_us", l.max_us()}};
+  for (const auto& l : s.latency)
+    lat[l.op] = {{"samples", l.samples}, {"p50_us", l.p50_us}, {"p90_us", l.p90_us},
+                 {"p99_us", l.p99_us}, {"max_us", l.max_us}};
   j["latency_us"] = lat;
   return j;
 }
@@ -146,22 +145,22 @@ int run_status(const DdsOptions& options, bool json) {
   }
   for (const auto& s : all) {
     std::string robots;
-    for (const auto& r : s.robots()) robots += (robots.empty() ? "" : ", ") + r;
-    std::printf("contimod %s (version %s)%s\n", s.instance_id().c_str(), s.version().c_str(),
-                s.shutting_down() ? " SHUTTING DOWN" : "");
+    for (const auto& r : s.robots) robots += (robots.empty() ? "" : ", ") + r;
+    std::printf("contimod %s (version %s)%s\n", s.instance_id.c_str(), s.version.c_str(),
+                s.shutting_down ? " SHUTTING DOWN" : "");
     std::printf("  uptime      %.1f s\n  robots      %s\n  workers     %d\n  queue       %d / %d\n"
                 "  in flight   %d\n  received    %llu\n",
-                s.uptime_s(), robots.c_str(), s.workers(), s.queue_depth(), s.queue_capacity(), s.in_flight(),
-                static_cast<unsigned long long>(s.received()));
-    std::printf("  ipopt       %d workers, %llu restarts\n  jobs        %d running, %d kept\n", s.ipopt_workers(),
-                static_cast<unsigned long long>(s.ipopt_restarts()), s.jobs_running(), s.jobs_kept());
-    for (const auto& cnt : s.counts())
-      std::printf("  %-10s %-18s %llu\n", cnt.op().c_str(), wire::to_string(static_cast<Code>(cnt.status())),
-                  static_cast<unsigned long long>(cnt.count()));
-    for (const auto& l : s.latency())
+                s.uptime_s, robots.c_str(), s.workers, s.queue_depth, s.queue_capacity, s.in_flight,
+                static_cast<unsigned long long>(s.received));
+    std::printf("  ipopt       %d workers, %llu restarts\n  jobs        %d running, %d kept\n", s.ipopt_workers,
+                static_cast<unsigned long long>(s.ipopt_restarts), s.jobs_running, s.jobs_kept);
+    for (const auto& cnt : s.counts)
+      std::printf("  %-10s %-18s %llu\n", cnt.op.c_str(), wire::to_string(cnt.status),
+                  static_cast<unsigned long long>(cnt.count));
+    for (const auto& l : s.latency)
       std::printf("  latency %-10s p50 %.0f us  p90 %.0f us  p99 %.0f us  max %.0f us  (%llu samples)\n",
-                  l.op().c_str(), l.p50_us(), l.p90_us(), l.p99_us(), l.max_us(),
-                  static_cast<unsigned long long>(l.samples()));
+                  l.op.c_str(), l.p50_us, l.p90_us, l.p99_us, l.max_us,
+                  static_cast<unsigned long long>(l.samples));
   }
   return 0;
 }

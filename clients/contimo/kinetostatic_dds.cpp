@@ -38,7 +38,7 @@ class DdsKinetostatic final : public KinetostaticBackend {
     if (static_cast<int>(r.code) >= 100) throw service_failure(r);
     if (!r.reply && r.code == Code::invalid_request)  // refused before solving (validation): say it as --local would
       throw std::runtime_error(strip_op(r.message, op));
-    return {client::kinetostatic_result(r), r.solve_time_us};
+    return {client::kinetostatic_of(r), r.solve_time_us};
   }
 
   client::Client client_;

@@ -13,6 +13,7 @@
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
+#include "contimo_wire/wire.hpp"  // the operations (--mix) by their wire names
 
 namespace {
 

@@ -40,16 +40,18 @@ contimo_msgs::JobGoal workspace_goal(const WorkspaceRequest& request) {
   return g;
 }
 
-const char* job_state_name(int32_t state) {
-  switch (state) {
-    case contimo_msgs::JOB_QUEUED: return "queued";
-    case contimo_msgs::JOB_RUNNING: return "running";
-    case contimo_msgs::JOB_COMPLETED: return "completed";
-    case contimo_msgs::JOB_CANCELLED: return "cancelled";
-    case contimo_msgs::JOB_FAILED: return "failed";
+const char* to_string(JobState s) {
+  switch (s) {
+    case JobState::queued: return "queued";
+    case JobState::running: return "running";
+    case JobState::completed: return "completed";
+    case JobState::cancelled: return "cancelled";
+    case JobState::failed: return "failed";
   }
   return "unknown";
 }
+
+const char* job_state_name(int32_t state) { return to_string(static_cast<JobState>(state)); }
 
 void to_msg(const WorkspaceResult& in, contimo_msgs::WorkspaceResultMsg& out) {
   out.robot_type(static_cast<int32_t>(in.robot));

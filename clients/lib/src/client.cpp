@@ -1,4 +1,5 @@
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 
 #include <atomic>
 #include <condition_variable>
@@ -25,6 +26,7 @@
 #include "contimo_wire/participant.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
+#include "contimo_wire/wire.hpp"
 
 namespace contimo::client {
 namespace {
@@ -105,7 +107,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
   std::mutex status_mutex;
 
   std::mutex mutex;  // pending, next_id, the write itself (so a reply never precedes its entry), feedback
-  std::function<void(const contimo_msgs::Reply&)> feedback;  // job progress (called under `mutex`)
+  std::function<void(const JobInfo&)> feedback;  // job progress (called under `mutex`)
   std::map<uint64_t, Pending> pending;
   std::unordered_set<uint64_t> expired;  // remember_expired()
   std::deque<uint64_t> expired_order;
@@ -223,7 +225,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
         continue;
       }
       if (reply.op() == contimo_msgs::OP_JOB_FEEDBACK) {
-        if (feedback) feedback(reply);
+        if (feedback && !reply.job().empty()) feedback(raw::to_job_info(reply.job()[0]));
         continue;
       }
       auto it = pending.find(reply.request_id());
@@ -251,7 +253,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       res.description = std::move(reply.description());
       if (!reply.kinetostatic().empty() || !reply.constrained().empty() || !reply.plan().empty() ||
           !reply.job().empty())
-        res.reply = std::make_shared<const contimo_msgs::Reply>(std::move(reply));
+        res.reply = std::make_shared<const RawReply>(RawReply{std::move(reply)});
       if (!it->second.probe) ++counters.replies;
       it->second.promise.set_value(std::move(res));
       pending.erase(it);
@@ -315,7 +317,7 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
   std::future<Result> send(contimo_msgs::Request request, const CallOptions& o, bool probe = false) {
     request.client_id(options.client_id);
     request.warm_start(o.warm_start);
-    request.model(o.model);
+    request.model(static_cast<contimo_msgs::Model>(o.model));  // the same numbers (enum_mirrors.cpp)
     request.deadline_ns(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(o.deadline).count()));
     std::lock_guard<std::mutex> lock(mutex);
     const uint64_t id = ++next_id | (probe ? probe_bit : 0);
@@ -382,8 +384,15 @@ std::future<Result> Client::describe_async(const std::string& robot, const CallO
   r.robot(robot);
   return impl_->call(std::move(r), o);
 }
-std::future<Result> Client::send_async(contimo_msgs::Request request, const CallOptions& o) {
-  return impl_->call(std::move(request), o);
+//! raw::send_async's way in: Client befriends it, so that client.hpp names no IDL type.
+struct RawAccess {
+  static std::future<Result> call(Client& c, contimo_msgs::Request request, const CallOptions& o) {
+    return c.impl_->call(std::move(request), o);
+  }
+};
+
+std::future<Result> raw::send_async(Client& client, contimo_msgs::Request request, const CallOptions& o) {
+  return RawAccess::call(client, std::move(request), o);
 }
 
 Result Client::ik(const std::string& robot, const IkRequest& request, const CallOptions& o) {
@@ -395,7 +404,7 @@ Result Client::fk(const std::string& robot, const FkRequest& request, const Call
 Result Client::ping(const CallOptions& o) { return ping_async(o).get(); }
 Result Client::describe(const std::string& robot, const CallOptions& o) { return describe_async(robot, o).get(); }
 
-std::vector<contimo_msgs::ServiceStatus> Client::status(Millis timeout) {
+std::vector<ServiceStatus> Client::status(Millis timeout) {
   Impl& m = *impl_;
   std::lock_guard<std::mutex> lock(m.status_mutex);
   if (!m.status_reader)
@@ -413,8 +422,8 @@ std::vector<contimo_msgs::ServiceStatus> Client::status(Millis timeout) {
     while (m.status_reader->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data) latest[st.instance_id()] = st;
   }
-  std::vector<contimo_msgs::ServiceStatus> out;
-  for (auto& [id, st] : latest) out.push_back(std::move(st));
+  std::vector<ServiceStatus> out;
+  for (const auto& [id, st] : latest) out.push_back(raw::to_service_status(st));
   return out;
 }
 
@@ -425,7 +434,7 @@ Counters Client::counters() const {
   return impl_->counters;
 }
 
-void Client::on_feedback(std::function<void(const contimo_msgs::Reply&)> handler) {
+void Client::on_feedback(std::function<void(const JobInfo&)> handler) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->feedback = std::move(handler);
 }

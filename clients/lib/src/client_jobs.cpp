@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 #include "contimo_wire/job_wire.hpp"
 
 namespace contimo::client {
@@ -13,7 +14,7 @@ Result Client::job_start_workspace(const std::string& robot, const WorkspaceRequ
   r.op(contimo_msgs::OP_JOB_START);
   r.robot(robot);
   r.job({wire::workspace_goal(request)});
-  return send_async(std::move(r), o).get();
+  return raw::send_async(*this, std::move(r), o).get();
 }
 
 namespace {
@@ -26,22 +27,21 @@ contimo_msgs::Request job_request(contimo_msgs::Operation op, uint64_t id) {
 }  // namespace
 
 Result Client::job_result(uint64_t job_id, const CallOptions& o) {
-  return send_async(job_request(contimo_msgs::OP_JOB_RESULT, job_id), o).get();
+  return raw::send_async(*this, job_request(contimo_msgs::OP_JOB_RESULT, job_id), o).get();
 }
 
 Result Client::job_cancel(uint64_t job_id, const CallOptions& o) {
-  return send_async(job_request(contimo_msgs::OP_JOB_CANCEL, job_id), o).get();
+  return raw::send_async(*this, job_request(contimo_msgs::OP_JOB_CANCEL, job_id), o).get();
 }
 
-std::optional<contimo_msgs::JobReply> job_of(const Result& r) {
-  if (!r.reply || r.reply->job().empty()) return std::nullopt;
-  return r.reply->job()[0];
+std::optional<JobInfo> job_of(const Result& r) {
+  if (!r.reply || r.reply->msg.job().empty()) return std::nullopt;
+  return raw::to_job_info(r.reply->msg.job()[0]);
 }
 
 std::optional<WorkspaceResult> workspace_of(const Result& r) {
-  const auto j = job_of(r);
-  if (!j || j->workspace().empty()) return std::nullopt;
-  return wire::from_msg(j->workspace()[0]);
+  if (!r.reply || r.reply->msg.job().empty() || r.reply->msg.job()[0].workspace().empty()) return std::nullopt;
+  return wire::from_msg(r.reply->msg.job()[0].workspace()[0]);
 }
 
 JobOutcome run_workspace_job(Client& client, const std::string& robot, const WorkspaceRequest& request,
@@ -51,15 +51,14 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
   struct Seen {
     std::mutex mutex;
     std::condition_variable cv;
-    std::map<uint64_t, contimo_msgs::JobReply> latest;
+    std::map<uint64_t, JobInfo> latest;
     uint64_t received = 0;  // feedback samples seen: progress is reported once per new one
   };
   auto seen = std::make_shared<Seen>();
-  client.on_feedback([seen](const contimo_msgs::Reply& r) {
-    if (r.job().empty()) return;
+  client.on_feedback([seen](const JobInfo& j) {
     {
       std::lock_guard<std::mutex> lock(seen->mutex);
-      seen->latest[r.job()[0].job_id()] = r.job()[0];
+      seen->latest[j.job_id] = j;
       ++seen->received;
     }
     seen->cv.notify_all();
@@ -75,13 +74,13 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
   out.message = start.message;
   const auto job = job_of(start);
   if (!start.ok() || !job) return out;
-  out.job_id = job->job_id();
-  out.state = job->state();
+  out.job_id = job->job_id;
+  out.state = job->state;
   bool cancel_sent = false;
   uint64_t reported = 0;
   auto last_poll = std::chrono::steady_clock::now();
   for (;;) {
-    std::optional<contimo_msgs::JobReply> fb;
+    std::optional<JobInfo> fb;
     {
       std::unique_lock<std::mutex> lock(seen->mutex);
       seen->cv.wait_for(lock, std::chrono::milliseconds(20));
@@ -90,10 +89,10 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
       reported = seen->received;
     }
     if (fb) {
-      out.state = fb->state();
-      if (progress) progress(fb->progress(), fb->elapsed_s());
+      out.state = fb->state;
+      if (progress) progress(fb->progress, fb->elapsed_s);
     }
-    if (out.state != contimo_msgs::JOB_QUEUED && out.state != contimo_msgs::JOB_RUNNING) break;
+    if (!wire::is_active(*out.state)) break;
     if (cancel && cancel->load() && !cancel_sent) {
       cancel_sent = true;
       Result c = client.job_cancel(out.job_id, o);
@@ -112,14 +111,14 @@ JobOutcome run_workspace_job(Client& client, const std::string& robot, const Wor
         out.message = p.message;
         return out;
       }
-      if (const auto j = job_of(p); j && j->state() != contimo_msgs::JOB_RUNNING) out.state = j->state();
+      if (const auto j = job_of(p); j && j->state != JobState::running) out.state = j->state;
     }
   }
   Result r = client.job_result(out.job_id, o);
   out.code = r.code;
   out.message = r.message;
-  if (const auto j = job_of(r)) out.state = j->state();
-  if (r.ok() && out.state == contimo_msgs::JOB_COMPLETED) {
+  if (const auto j = job_of(r)) out.state = j->state;
+  if (r.ok() && out.state == JobState::completed) {
     out.workspace = workspace_of(r);
     if (!out.workspace) {
       out.code = Code::internal;

@@ -1,13 +1,14 @@
 // Kinetostatic ik/fk calls: the same request path as ik/fk, with the model and the load section set.
 #include "contimo/kinetostatic.hpp"
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
 
 namespace contimo::client {
 namespace {
 
 CallOptions kinetostatic(CallOptions o) {
-  o.model = contimo_msgs::MODEL_KINETOSTATIC;  // send() writes the model from the options
+  o.model = MotionModel::kinetostatic;  // send() writes the model from the options
   return o;
 }
 
@@ -18,7 +19,7 @@ std::future<Result> Client::kinetostatic_ik_async(const std::string& robot, cons
   contimo_msgs::Request r;
   r.robot(robot);
   wire::fill_kinetostatic_ik(request, r);
-  return send_async(std::move(r), kinetostatic(o));
+  return raw::send_async(*this, std::move(r), kinetostatic(o));
 }
 
 std::future<Result> Client::kinetostatic_fk_async(const std::string& robot, const KinetostaticFkRequest& request,
@@ -26,7 +27,7 @@ std::future<Result> Client::kinetostatic_fk_async(const std::string& robot, cons
   contimo_msgs::Request r;
   r.robot(robot);
   wire::fill_kinetostatic_fk(request, r);
-  return send_async(std::move(r), kinetostatic(o));
+  return raw::send_async(*this, std::move(r), kinetostatic(o));
 }
 
 Result Client::kinetostatic_ik(const std::string& robot, const KinetostaticIkRequest& request, const CallOptions& o) {
@@ -37,8 +38,8 @@ Result Client::kinetostatic_fk(const std::string& robot, const KinetostaticFkReq
   return kinetostatic_fk_async(robot, request, o).get();
 }
 
-KinetostaticResult kinetostatic_result(const Result& r) {
-  if (r.reply) return wire::to_kinetostatic_result(*r.reply);
+KinetostaticResult kinetostatic_of(const Result& r) {
+  if (r.reply) return wire::to_kinetostatic_result(r.reply->msg);
   KinetostaticResult s;
   const auto c = static_cast<int32_t>(r.code);
   s.status = c >= 0 && c <= 6 ? static_cast<Status>(c) : Status::invalid_request;

@@ -1,5 +1,6 @@
 // Client::plan: the motion spec goes as JSON text, the trajectory comes back in Reply.plan.
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 #include "contimo_wire/plan_wire.hpp"
 
 namespace contimo::client {
@@ -8,7 +9,7 @@ std::future<Result> Client::plan_async(const std::string& robot, const std::stri
                                        const CallOptions& o) {
   contimo_msgs::Request r;
   wire::fill_plan_request(robot, motion_spec_json, r);
-  return send_async(std::move(r), o);
+  return raw::send_async(*this, std::move(r), o);
 }
 
 Result Client::plan(const std::string& robot, const std::string& motion_spec_json, const CallOptions& o) {
@@ -16,7 +17,7 @@ Result Client::plan(const std::string& robot, const std::string& motion_spec_jso
 }
 
 Trajectory trajectory_of(const Result& r) {
-  if (r.reply && !r.reply->plan().empty()) return wire::to_trajectory(*r.reply);
+  if (r.reply && !r.reply->msg.plan().empty()) return wire::to_trajectory(r.reply->msg);
   Trajectory t;
   const auto code = static_cast<int32_t>(r.code);
   t.status = code >= 0 && code <= 6 ? static_cast<Status>(code) : Status::invalid_request;

@@ -1,6 +1,7 @@
 #pragma once
 //! The C++ client of contimod: typed synchronous and asynchronous (future) calls with timeouts.
 //! A Client owns one DDS participant; it is thread-safe (many threads may call one Client).
+//! Only contimo types here: the generated IDL types (contimo_msgs) are in raw.hpp, for tests and tools.
 
 #include <atomic>
 #include <chrono>
@@ -12,13 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "contimo.h"
 #include "contimo/constrained_ik.hpp"
 #include "contimo/robot_description.hpp"
 #include "contimo/trajectory.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo/types.hpp"
-#include "contimo_wire/wire.hpp"
+#include "contimo_client/service_status.hpp"
+#include "contimo_wire/code.hpp"
+#include "contimo_wire/job_state.hpp"
 
 namespace contimo {
 struct KinetostaticIkRequest;  // contimo/kinetostatic.hpp
@@ -29,6 +31,7 @@ struct KinetostaticResult;
 namespace contimo::client {
 
 using wire::Code;
+using wire::JobState;
 using Millis = std::chrono::milliseconds;
 
 struct ClientOptions {
@@ -41,7 +44,18 @@ struct CallOptions {
   Millis timeout{2000};                  //!< no reply by then: Code::timeout (counted as lost)
   bool warm_start = true;                //!< let the daemon seed from this client's last solution
   std::chrono::microseconds deadline{0};  //!< daemon-side budget; 0: the daemon's default
-  contimo_msgs::Model model = contimo_msgs::MODEL_CONSTANT_CURVATURE;
+  MotionModel model = MotionModel::constant_curvature;  //!< the solver model (kinetostatic_* calls set their own)
+};
+
+//! The whole reply of a call, opaque here: the decoders below read it (raw.hpp defines it, for tests and tools).
+struct RawReply;
+
+//! A job's id and where it stands, from a job reply or a feedback reply.
+struct JobInfo {
+  uint64_t job_id = 0;
+  JobState state = JobState::queued;
+  double progress = 0.0;   //!< fraction done, 0..1
+  double elapsed_s = 0.0;  //!< since the job started running
 };
 
 //! The outcome of one call. `solution` is filled for ik/fk replies (status ok or a solver status).
@@ -54,8 +68,8 @@ struct Result {
   double round_trip_us = 0.0;  //!< measured here, send to reply
   uint64_t request_id = 0;
   //! The whole reply when it carries a feature section (kinetostatic, constrained, plan, job); else null.
-  //! Decode it with the contimo_wire helpers of that feature.
-  std::shared_ptr<const contimo_msgs::Reply> reply;
+  //! Decode it with the *_of functions below.
+  std::shared_ptr<const RawReply> reply;
   bool ok() const { return code == Code::ok; }
 };
 
@@ -85,12 +99,10 @@ class Client {
   std::future<Result> ping_async(const CallOptions& o = {});
   //! Empty robot: the description field holds a JSON array of the robots served.
   std::future<Result> describe_async(const std::string& robot, const CallOptions& o = {});
-  //! Sends a raw request as it is (tests and tools); client_id, request_id and sent_ns are set here.
-  std::future<Result> send_async(contimo_msgs::Request request, const CallOptions& o = {});
 
   //! The kinetostatic model (client_kinetostatic.cpp): CallOptions::model is overridden; `request.warm_start` does
   //! not travel (with CallOptions::warm_start the daemon seeds from this client's last kinetostatic solution).
-  //! Decode the answer with kinetostatic_result().
+  //! Decode the answer with kinetostatic_of().
   std::future<Result> kinetostatic_ik_async(const std::string& robot, const KinetostaticIkRequest& request,
                                             const CallOptions& o = {});
   std::future<Result> kinetostatic_fk_async(const std::string& robot, const KinetostaticFkRequest& request,
@@ -121,27 +133,40 @@ class Client {
   Result job_cancel(uint64_t job_id, const CallOptions& o = {});
 
   //! Called (on the DDS reader thread, keep it short) for every job feedback reply (op OP_JOB_FEEDBACK) of
-  //! this client; replaces the previous handler; an empty function removes it. The handler must not call
-  //! this Client (it runs under the client's lock).
-  void on_feedback(std::function<void(const contimo_msgs::Reply&)> handler);
+  //! this client that carries a job section; replaces the previous handler; an empty function removes it. The
+  //! handler must not call this Client (it runs under the client's lock).
+  void on_feedback(std::function<void(const JobInfo&)> handler);
 
   //! The latest status sample of every daemon instance seen within `timeout` (waits for the first one).
-  std::vector<contimo_msgs::ServiceStatus> status(Millis timeout);
+  std::vector<ServiceStatus> status(Millis timeout);
 
   const std::string& client_id() const;
   Counters counters() const;
 
  private:
+  friend struct RawAccess;  // raw::send_async (raw.hpp), defined in client.cpp
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
+// --- Decoders: what a call's Result carries, as the feature's own type; one per feature, named <what>_of. ---
+
+//! The kinetostatic answer of a kinetostatic_ik/fk call (status, common fields and the kinetostatic section;
+//! the shooting state is not on the wire). A call answered without a section (rejected, timed out) gives its
+//! code's message with invalid_request, or the solver status when the reply carried one.
+KinetostaticResult kinetostatic_of(const Result& r);
 //! The constrained section of a constrained_ik result (only the solution when the reply has none).
 ConstrainedIkResult constrained_of(const Result& r);
 //! The job section of a job reply, if any.
-std::optional<contimo_msgs::JobReply> job_of(const Result& r);
+std::optional<JobInfo> job_of(const Result& r);
 //! The workspace a completed job's result carries, if any.
 std::optional<WorkspaceResult> workspace_of(const Result& r);
+//! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
+RobotDescription description_of(const Result& r);
+//! The trajectory a plan reply carries (status, message, failure, samples). A call that got no plan section
+//! (a service status such as timeout, or a request refused before planning) gives an empty trajectory with
+//! the message; its status is the call's code when that is a solver status, else invalid_request.
+Trajectory trajectory_of(const Result& r);
 
 //! A whole workspace job: start, progress (fraction, elapsed s) from the feedback, cancel when `*cancel`
 //! becomes true, then the result. Installs its own on_feedback handler for the call (and removes it).
@@ -149,22 +174,11 @@ struct JobOutcome {
   Code code = Code::internal;          //!< of the last call (start, cancel or result)
   std::string message;
   uint64_t job_id = 0;
-  int32_t state = -1;                  //!< JOB_*; -1 when the job never started
+  std::optional<JobState> state;       //!< none when the job never started
   std::optional<WorkspaceResult> workspace;  //!< when completed
 };
 JobOutcome run_workspace_job(Client& client, const std::string& robot, const WorkspaceRequest& request,
                              const std::function<void(double fraction, double elapsed_s)>& progress,
                              const std::atomic<bool>* cancel, const CallOptions& o = {});
-//! The kinetostatic answer of a kinetostatic_ik/fk call (status, common fields and the kinetostatic section;
-//! the shooting state is not on the wire). A call answered without a section (rejected, timed out) gives its
-//! code's message with invalid_request, or the solver status when the reply carried one.
-KinetostaticResult kinetostatic_result(const Result& r);
-
-//! The description a describe reply carries, as the solver's type. Throws std::runtime_error if not ok.
-RobotDescription description_of(const Result& r);
-//! The trajectory a plan reply carries (status, message, failure, samples). A call that got no plan section
-//! (a service status such as timeout, or a request refused before planning) gives an empty trajectory with
-//! the message; its status is the call's code when that is a solver status, else invalid_request.
-Trajectory trajectory_of(const Result& r);
 
 }  // namespace contimo::client

@@ -8,6 +8,7 @@
 
 #include "contimo.h"
 #include "contimo/workspace.hpp"
+#include "contimo_wire/job_state.hpp"
 
 namespace contimo::wire {
 
@@ -26,6 +27,7 @@ WorkspaceRequest to_workspace(const contimo_msgs::JobGoal& goal, RobotType robot
 //! Client side: a workspace goal for job_start.
 contimo_msgs::JobGoal workspace_goal(const WorkspaceRequest& request);
 
+//! The name of a JobReply.state number (to_string of its JobState).
 const char* job_state_name(int32_t state);
 
 //! Result -> message, the cells packed 8 per byte (bit i of byte i/8, LSB first; x fastest, then y, then z).

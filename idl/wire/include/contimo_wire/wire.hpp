@@ -1,6 +1,6 @@
 #pragma once
-//! The one seam between the IDL types and the solver types: status codes, request decoding with
-//! validation, Solution <-> Reply. Used by the daemon and by every client.
+//! The one seam between the IDL types and the solver types: request decoding with validation, Solution <->
+//! Reply (the status codes are in code.hpp, which needs no IDL). Used by the daemon and by every client.
 
 #include <cstdint>
 #include <optional>
@@ -8,36 +8,9 @@
 
 #include "contimo.h"
 #include "contimo/types.hpp"
+#include "contimo_wire/code.hpp"
 
 namespace contimo::wire {
-
-//! Every status a reply (or a client call) can have. 0..6 mirror contimo::Status; 100+ are the service's.
-enum class Code : int32_t {
-  ok = 0,
-  unreachable = 1,
-  limit_violation = 2,
-  not_converged = 3,
-  invalid_request = 4,
-  nearest_feasible = 5,
-  singular = 6,
-  overloaded = 100,
-  deadline_exceeded = 101,
-  shutting_down = 102,
-  internal = 103,
-  timeout = 104,  //!< client-side only: no reply within the timeout; never on the wire
-};
-
-const char* to_string(Code c);
-//! The code of a solver status (same number).
-inline Code to_code(Status s) { return static_cast<Code>(static_cast<int32_t>(s)); }
-//! Every code, for reports.
-inline constexpr Code all_codes[] = {Code::ok, Code::unreachable, Code::limit_violation, Code::not_converged,
-                                     Code::invalid_request, Code::nearest_feasible, Code::singular,
-                                     Code::overloaded, Code::deadline_exceeded, Code::shutting_down,
-                                     Code::internal, Code::timeout};
-inline constexpr int code_count = 12;
-//! Dense index 0..code_count-1 of a code (for counters); code_count-1 for unknown numbers too (never happens).
-int code_index(int32_t code);
 
 const char* to_string(contimo_msgs::Operation op);
 //! "ping", "ik", "fk", "describe", "plan", "job_start", ... -> operation; nullopt otherwise.
