@@ -1,6 +1,8 @@
 # Service tests: the request path with a fake transport, and real processes over DDS on loopback.
 # support/ holds their shared helpers, header-only, included as "support/...": the engine tests' RecordingSink,
-# and for the e2e tests the child processes and contimod on a domain of the test's own (CONTIMOD_PATH).
+# and for the e2e tests the child processes and contimod on a domain of the test's own (CONTIMOD_PATH); and
+# asan_options.cpp, linked into every executable here that makes a DDS participant (CONTIMO_DDS_TEST_SOURCES).
+set(CONTIMO_DDS_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/asan_options.cpp)
 add_executable(test_service_engine test_engine.cpp)
 target_link_libraries(test_service_engine PRIVATE contimo_service_core GTest::gtest_main)
 contimo_target_options(test_service_engine)
@@ -28,11 +30,11 @@ target_link_libraries(test_service_json_log PRIVATE contimo_daemon nlohmann_json
 contimo_target_options(test_service_json_log)
 gtest_discover_tests(test_service_json_log DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 30)
 
-add_executable(contimo_check_client check_client.cpp)
+add_executable(contimo_check_client check_client.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(contimo_check_client PRIVATE contimo::client CLI11::CLI11)
 contimo_target_options(contimo_check_client)
 
-add_executable(test_service_e2e test_e2e.cpp)
+add_executable(test_service_e2e test_e2e.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(test_service_e2e PRIVATE contimo::client GTest::gtest_main)
 target_compile_definitions(test_service_e2e PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
                                                     CHECK_CLIENT_PATH="$<TARGET_FILE:contimo_check_client>")
@@ -55,10 +57,10 @@ gtest_discover_tests(test_service_engine_constrained DISCOVERY_TIMEOUT 30
 
 # End to end with real processes: constrained IK from several client processes, fault injection through the
 # daemon, workspace jobs over DDS and the CLI with and without --local.
-add_executable(contimo_constrained_client constrained_client.cpp)
+add_executable(contimo_constrained_client constrained_client.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(contimo_constrained_client PRIVATE contimo::client contimo::constrained CLI11::CLI11)
 contimo_target_options(contimo_constrained_client)
-add_executable(test_service_e2e_constrained test_e2e_constrained.cpp)
+add_executable(test_service_e2e_constrained test_e2e_constrained.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(test_service_e2e_constrained PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_service_e2e_constrained PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
                            CONSTRAINED_CLIENT_PATH="$<TARGET_FILE:contimo_constrained_client>"
@@ -77,7 +79,7 @@ gtest_discover_tests(test_service_plan DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 # plan end to end: contimod, `contimo plan` and the pick-and-place scheduler as processes over loopback DDS.
-add_executable(test_service_plan_e2e test_plan_e2e.cpp)
+add_executable(test_service_plan_e2e test_plan_e2e.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(test_service_plan_e2e PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 target_compile_definitions(test_service_plan_e2e PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
                            CHECK_CLIENT_PATH="$<TARGET_FILE:contimo_check_client>"
@@ -91,7 +93,7 @@ gtest_discover_tests(test_service_plan_e2e DISCOVERY_TIMEOUT 30
 
 # The kinetostatic model end to end: contimod, the client library and `contimo` over the daemon vs --local.
 if(TARGET contimo)
-  add_executable(test_service_e2e_kinetostatic test_e2e_kinetostatic.cpp)
+  add_executable(test_service_e2e_kinetostatic test_e2e_kinetostatic.cpp ${CONTIMO_DDS_TEST_SOURCES})
   target_link_libraries(test_service_e2e_kinetostatic PRIVATE contimo::client nlohmann_json::nlohmann_json
                                                               GTest::gtest_main)
   target_compile_definitions(test_service_e2e_kinetostatic PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
@@ -117,14 +119,14 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/stranger.idl
   COMMENT "fastddsgen -typeobject stranger.idl (attacker only)"
   VERBATIM)
-add_executable(contimo_attacker hostile/contimo_attacker.cpp ${CONTIMO_STRANGER_SOURCES})
+add_executable(contimo_attacker hostile/contimo_attacker.cpp ${CONTIMO_STRANGER_SOURCES} ${CONTIMO_DDS_TEST_SOURCES})
 target_include_directories(contimo_attacker PRIVATE ${CONTIMO_STRANGER_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/hostile)
 target_link_libraries(contimo_attacker PRIVATE contimo::client CLI11::CLI11)
 contimo_target_options(contimo_attacker)
 # Generated code is not ours to warn about.
 set_source_files_properties(${CONTIMO_STRANGER_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
 
-add_executable(test_service_hostile test_hostile.cpp)
+add_executable(test_service_hostile test_hostile.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(test_service_hostile PRIVATE contimo::client GTest::gtest_main)
 target_include_directories(test_service_hostile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_service_hostile PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
@@ -137,7 +139,7 @@ gtest_discover_tests(test_service_hostile DISCOVERY_TIMEOUT 30
 # Churn, discovery and soak (RUN_SERIAL: each starts a daemon and measures timing). The 10^6-request soak is a
 # DISABLED_ gtest, registered once more below as its own CTest test with the label soak, which deploy/setup.sh
 # test (CI) excludes: run it with `ctest -L soak` (about 1-2 minutes).
-add_executable(test_service_churn test_churn.cpp)
+add_executable(test_service_churn test_churn.cpp ${CONTIMO_DDS_TEST_SOURCES})
 target_link_libraries(test_service_churn PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(test_service_churn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_service_churn PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
@@ -186,3 +188,15 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"
      "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
+
+# Wire compatibility: the golden request bytes (tests/wire/golden/) from a raw writer to a real contimod, the replies
+# decoded by today's client (RUN_SERIAL: a daemon of its own, timing-free but on the e2e domains).
+add_executable(test_service_wire_compat test_wire_compat.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_wire_compat PRIVATE contimo::client contimo_wire_golden GTest::gtest_main)
+target_include_directories(test_service_wire_compat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_service_wire_compat PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                           CONTIMO_WIRE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/wire/golden")
+add_dependencies(test_service_wire_compat contimod contimo-ipopt-worker)
+contimo_target_options(test_service_wire_compat)
+gtest_discover_tests(test_service_wire_compat DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")

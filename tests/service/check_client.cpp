@@ -7,10 +7,6 @@
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 
-// ASan: Fast DDS 2.9.1's RTPSReader destructor frees with the wrong size (new-delete-type-mismatch inside
-// libfastrtps on every delete_datareader): that one check is off in the test processes; all others stay on.
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
-
 using namespace contimo;
 
 int main(int argc, char** argv) {

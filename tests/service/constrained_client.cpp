@@ -10,8 +10,6 @@
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
-
 using namespace contimo;
 
 int main(int argc, char** argv) {

@@ -15,8 +15,6 @@
 #include "support/daemon.hpp"
 #include "support/hostile.hpp"
 
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
-
 namespace {
 
 using namespace contimo;
@@ -24,18 +22,13 @@ using client::Code;
 using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::milliseconds;
 using test_support::client_options;
+using test_support::Daemon;
 using test_support::Process;
 using test_support::run_command;
 using test_support::wait_status;
-using Status = contimo_msgs::ServiceStatus;
+using Status = client::ServiceStatus;
 
-//! 160..229, shared with the constrained and plan e2e tests: all RUN_SERIAL, so no two daemons of one build run at
-//! once (the pid spreads other builds' runs over the range).
-int test_domain() { return test_support::test_domain(160, 70); }
-
-std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  return test_support::contimod_args(domain, "warn", std::move(extra));
-}
+int test_domain() { return test_support::feature_domain(); }
 
 int env_int(const char* name, int fallback) {
   const char* v = std::getenv(name);
@@ -57,8 +50,8 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 TEST(Churn, ConcurrentOneShotClientsAllGetTheirAnswer) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
   const int rounds = env_int("CONTIMO_CHURN_ROUNDS", 20);
   int failures = 0;
   const auto t0 = Clock::now();
@@ -80,7 +73,7 @@ TEST(Churn, ConcurrentOneShotClientsAllGetTheirAnswer) {
 
 TEST(Churn, ShortLivedClientsBesideALoadedDaemonKeepBeingAccepted) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client status(client_options(domain));
   ASSERT_TRUE(status.wait_for_service(Ms(10000)));
   const int pings = env_int("CONTIMO_CHURN_PINGS", 60);
@@ -107,9 +100,9 @@ TEST(Churn, ShortLivedClientsBesideALoadedDaemonKeepBeingAccepted) {
               churn_s, failed.load(), text.substr(0, 400).c_str());
   EXPECT_EQ(failed.load(), 0);
   // Their routes went with them; a fresh client is answered.
-  const auto st = wait_status(status, [](const Status& s) { return s.clients() <= 2; }, Ms(10000));
+  const auto st = wait_status(status, [](const Status& s) { return s.clients <= 2; }, Ms(10000));
   ASSERT_TRUE(st);
-  EXPECT_LE(st->clients(), 2) << "routes of gone clients are left";
+  EXPECT_LE(st->clients, 2) << "routes of gone clients are left";
   client::Client fresh(client_options(domain));
   ASSERT_TRUE(fresh.wait_for_service(Ms(5000)));
   EXPECT_EQ(fresh.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
@@ -119,41 +112,41 @@ TEST(Churn, ShortLivedClientsBesideALoadedDaemonKeepBeingAccepted) {
 // the job is cancelled (jobs_orphaned), and with --max-jobs 1 a new job can start.
 TEST(Churn, AClientKilledMidJobHasItsJobCancelled) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--max-jobs", "1"}));
+  Daemon daemon(domain, {"--max-jobs", "1"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(c);
   ASSERT_TRUE(s0);
   Process job({"/bin/sh", "-c",
                "exec " + cli(domain) + " --timeout 120 workspace --robot cdr --resolution 0.004 >/dev/null 2>&1"});
-  ASSERT_TRUE(wait_status(c, [](const Status& s) { return s.jobs_running() == 1; }, Ms(10000)));
+  ASSERT_TRUE(wait_status(c, [](const Status& s) { return s.jobs_running == 1; }, Ms(10000)));
   job.signal(SIGKILL);
   ASSERT_EQ(job.wait(Ms(5000)), 128 + SIGKILL);
   const auto t0 = Clock::now();
   const auto st = wait_status(c, [&](const Status& s) {
-    return s.jobs_running() == 0 && s.jobs_orphaned() == s0->jobs_orphaned() + 1;
+    return s.jobs_running == 0 && s.jobs_orphaned == s0->jobs_orphaned + 1;
   }, Ms(9000));
   ASSERT_TRUE(st);
   std::printf("job of a killed client cancelled %.1f s after the kill (lease 5 s)\n",
               std::chrono::duration<double>(Clock::now() - t0).count());
-  EXPECT_EQ(st->jobs_running(), 0);
-  EXPECT_EQ(st->jobs_orphaned(), s0->jobs_orphaned() + 1);
+  EXPECT_EQ(st->jobs_running, 0);
+  EXPECT_EQ(st->jobs_orphaned, s0->jobs_orphaned + 1);
   WorkspaceRequest w;
   w.resolution = 0.004;
   const client::Result next = c.job_start_workspace("cdr", w);
   ASSERT_EQ(next.code, Code::ok) << "a new job could not start: " << next.message;
   const auto j = client::job_of(next);
   ASSERT_TRUE(j);
-  EXPECT_EQ(j->state(), contimo_msgs::JOB_RUNNING);
-  EXPECT_EQ(c.job_cancel(j->job_id()).code, Code::ok);
+  EXPECT_EQ(j->state, client::JobState::running);
+  EXPECT_EQ(c.job_cancel(j->job_id).code, Code::ok);
 }
 
 // Promise 5: SIGTERM under 16 clients with calls in flight: every call that was sent ends ok or shutting_down
 // (none in timeout), and the daemon exits 0 within 2 s.
 TEST(Churn, SigtermUnderSixteenClientsAnswersEveryCallAndExitsWithinTwoSeconds) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
   constexpr int n = 16;
   std::vector<std::unique_ptr<client::Client>> clients;
   for (int i = 0; i < n; ++i) {
@@ -181,11 +174,10 @@ TEST(Churn, SigtermUnderSixteenClientsAnswersEveryCallAndExitsWithinTwoSeconds) 
         }
       }
     });
-  ASSERT_TRUE(wait_status(*clients[0], [](const Status& s) { return s.received() > 2000; }, Ms(10000)));
-  const auto t0 = Clock::now();
-  daemon.signal(SIGTERM);
-  const int status = daemon.wait(Ms(5000));
-  const double exit_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  ASSERT_TRUE(wait_status(*clients[0], [](const Status& s) { return s.received > 2000; }, Ms(10000)));
+  const Daemon::Exit exit = daemon.stop();
+  const int status = exit.status;
+  const double exit_ms = exit.after_ms;
   stop.store(true);
   for (auto& t : threads) t.join();
   std::printf("SIGTERM under %d clients: exit %d after %.0f ms; calls ok %d, shutting_down %d, timeout %d, "
@@ -203,8 +195,8 @@ void soak(std::size_t requests, double max_seconds) {
   const int domain = test_domain();
   const std::size_t shm0 = shm_count();
   {
-    Process daemon(daemon_args(domain, {"--stats-s", "0"}));
-    ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+    Daemon daemon(domain, {"--stats-s", "0"});
+    ASSERT_TRUE(daemon.answers());
     const auto out = run_command(std::string(LOAD_PATH) + " --domain " + std::to_string(domain) +
                                  " --clients 16 --requests " + std::to_string(requests) +
                                  " --warmup 500 --duration " + std::to_string(max_seconds) +
@@ -220,8 +212,7 @@ void soak(std::size_t requests, double max_seconds) {
     const double start = j.at("daemon_rss_kb").at("start").get<double>();
     const double end = j.at("daemon_rss_kb").at("end").get<double>();
     EXPECT_LT(end, start * 1.15) << "daemon RSS grew from " << start << " to " << end << " kB";
-    daemon.signal(SIGTERM);
-    EXPECT_EQ(daemon.wait(Ms(5000)), 0);
+    EXPECT_EQ(daemon.stop().status, 0);
   }
   EXPECT_EQ(shm_count(), shm0) << "/dev/shm files left or taken";
 }

@@ -16,14 +16,11 @@
 
 #include "contimoPubSubTypes.h"
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
 #include "support/daemon.hpp"
-
-// ASan: Fast DDS 2.9.1's RTPSReader destructor frees with the wrong size (new-delete-type-mismatch inside
-// libfastrtps on every delete_datareader): that one check is off in the test processes; all others stay on.
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
 
 namespace {
 
@@ -32,14 +29,10 @@ using client::Code;
 using Clock = std::chrono::steady_clock;
 
 using test_support::client_options;
+using test_support::Daemon;
 using test_support::Process;
 
-//! 10..159: clear of older fixed test domains (the other e2e executables use 160..229).
-int test_domain() { return test_support::test_domain(10, 150); }
-
-std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  return test_support::contimod_args(domain, "warn", std::move(extra));
-}
+int test_domain() { return test_support::core_domain(); }  // shared with test_hostile
 
 std::set<std::string> shm_files() {
   std::set<std::string> s;
@@ -56,7 +49,7 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 TEST(ServiceE2E, SeveralClientProcessesGetOnlyTheirOwnCorrectReplies) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client probe(client_options(domain));
   ASSERT_TRUE(probe.wait_for_service(client::Millis(10000)));
   std::vector<std::unique_ptr<Process>> clients;
@@ -122,7 +115,7 @@ class ReplyTopicSpy {
 // foreign reader exists (fail closed) and serves it again once the reader is gone.
 TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client a(client_options(domain)), b(client_options(domain));
   ASSERT_TRUE(a.wait_for_service(client::Millis(10000)));
   ASSERT_TRUE(b.wait_for_service(client::Millis(10000)));
@@ -162,7 +155,7 @@ TEST(ServiceE2E, AClientsReaderReceivesNoOtherClientsReplies) {
 
 TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -179,20 +172,20 @@ TEST(ServiceE2E, BadRequestsGetInvalidRequestAndTheDaemonKeepsServing) {
   bad[4].op(static_cast<contimo_msgs::Operation>(99));
   bad[5].seed({0.1, std::numeric_limits<double>::infinity(), 0.1});
   for (auto& r : bad) {
-    const client::Result res = c.send_async(r).get();
+    const client::Result res = client::raw::send_async(c, r).get();
     EXPECT_EQ(res.code, Code::invalid_request) << res.message;
     EXPECT_FALSE(res.message.empty());
   }
   contimo_msgs::Request over = bad[0];
   over.input(std::vector<double>(1000, 0.0));  // beyond the IDL bound: refused before it leaves the client
-  EXPECT_EQ(c.send_async(over).get().code, Code::invalid_request);
+  EXPECT_EQ(client::raw::send_async(c, over).get().code, Code::invalid_request);
   EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
   EXPECT_EQ(c.counters().lost, 0u);
 }
 
 TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   {
@@ -202,7 +195,7 @@ TEST(ServiceE2E, AClientKilledMidRequestDisturbsNobody) {
     uint64_t before = 0;
     while (Clock::now() < end) {
       auto st = c.status(client::Millis(1500));
-      if (!st.empty() && (before = st[0].received()) > 500) break;
+      if (!st.empty() && (before = st[0].received) > 500) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     EXPECT_GT(before, 500u);
@@ -221,7 +214,7 @@ TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory)
   const int domain = test_domain();
   const auto shm_before = shm_files();
   {
-    Process daemon(daemon_args(domain));
+    Daemon daemon(domain);
     {
       client::Client c(client_options(domain));
       ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -229,10 +222,9 @@ TEST(ServiceE2E, SigtermShutsDownCleanlyWithinTwoSecondsAndLeavesNoSharedMemory)
       // Requests in flight when the signal comes are answered (solved or shutting_down), not dropped.
       std::vector<std::future<client::Result>> inflight;
       for (int i = 0; i < 50; ++i) inflight.push_back(c.ik_async("cdr", IkRequest{cdr_target, std::nullopt}));
-      const auto t0 = Clock::now();
-      daemon.signal(SIGTERM);
-      EXPECT_EQ(daemon.wait(std::chrono::seconds(2)), 0);
-      EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+      const Daemon::Exit exit = daemon.stop(std::chrono::seconds(2));
+      EXPECT_EQ(exit.status, 0);
+      EXPECT_LT(exit.after_ms, 2000.0);
       for (auto& f : inflight) {
         const Code k = f.get().code;
         EXPECT_TRUE(k == Code::ok || k == Code::shutting_down || k == Code::timeout) << wire::to_string(k);
@@ -249,13 +241,12 @@ TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
   const int domain = test_domain();
   client::Client c(client_options(domain));
   {
-    Process daemon(daemon_args(domain));
+    Daemon daemon(domain);
     ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
     ASSERT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
-    daemon.signal(SIGTERM);
-    ASSERT_EQ(daemon.wait(std::chrono::seconds(2)), 0);
+    ASSERT_EQ(daemon.stop(std::chrono::seconds(2)).status, 0);
   }
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::CallOptions call;
   call.timeout = client::Millis(10000);  // covers rediscovery
   EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}, call).code, Code::ok);
@@ -264,7 +255,7 @@ TEST(ServiceE2E, ARunningClientSurvivesADaemonRestart) {
 
 TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--workers", "1", "--queue", "4", "--test-solve-delay-us", "20000"}));
+  Daemon daemon(domain, {"--workers", "1", "--queue", "4", "--test-solve-delay-us", "20000"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   std::vector<std::future<client::Result>> burst;
@@ -286,7 +277,7 @@ TEST(ServiceE2E, ABurstBeyondTheQueueGetsOverloadedNotTimeouts) {
 
 TEST(ServiceE2E, ALateJoiningReaderGetsTheStatusAtOnce) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   {
     client::Client c(client_options(domain));
     ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
@@ -296,8 +287,8 @@ TEST(ServiceE2E, ALateJoiningReaderGetsTheStatusAtOnce) {
   auto st = late.status(client::Millis(5000));
   ASSERT_EQ(st.size(), 1u);
   EXPECT_LT(Clock::now() - t0, std::chrono::milliseconds(1000));  // not a wait for the next period
-  EXPECT_EQ(st[0].robots().size(), 2u);
-  EXPECT_GT(st[0].workers(), 0);
+  EXPECT_EQ(st[0].robots.size(), 2u);
+  EXPECT_GT(st[0].workers, 0);
 }
 
 }  // namespace

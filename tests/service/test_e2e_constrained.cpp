@@ -10,10 +10,10 @@
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"  // requests with an injected fault
 #include "contimo_wire/job_wire.hpp"
+#include "contimo_wire/wire.hpp"
 #include "support/daemon.hpp"
-
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
 
 namespace {
 
@@ -25,13 +25,15 @@ using Ms = std::chrono::milliseconds;
 using test_support::client_options;
 using test_support::Process;
 
-int test_domain() { return test_support::test_domain(160, 70); }  // 160..229: clear of test_e2e's 10..159
+int test_domain() { return test_support::feature_domain(); }
 
-//! handle_segv=0 as well: under ASan an injected "crash" would be caught by ASan and become exit 1; the pool
-//! must see the Ipopt worker die by the signal, as in a plain build.
-std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  return test_support::contimod_args(domain, "error", std::move(extra), "new_delete_type_mismatch=0:handle_segv=0");
-}
+//! contimod at log level error. handle_segv=0 as well: under ASan an injected "crash" would be caught by ASan and
+//! become exit 1; the pool must see the Ipopt worker die by the signal, as in a plain build.
+class ConstrainedDaemon : public test_support::Daemon {
+ public:
+  ConstrainedDaemon(int domain, std::vector<std::string> extra)
+      : Daemon(domain, std::move(extra), "error", "new_delete_type_mismatch=0:handle_segv=0") {}
+};
 
 client::Result constrained(client::Client& c, const std::string& fault, Ms deadline = Ms(1000)) {
   contimo_msgs::Request r;
@@ -45,7 +47,7 @@ client::Result constrained(client::Client& c, const std::string& fault, Ms deadl
   o.timeout = Ms(5000);
   o.deadline = deadline;
   o.warm_start = false;
-  return c.send_async(r, o).get();
+  return client::raw::send_async(c, r, o).get();
 }
 
 uint64_t restarts_on_status(client::Client& c, uint64_t at_least) {
@@ -53,7 +55,7 @@ uint64_t restarts_on_status(client::Client& c, uint64_t at_least) {
   uint64_t n = 0;
   while (Clock::now() < end) {
     auto st = c.status(Ms(1500));
-    if (!st.empty()) n = st[0].ipopt_restarts();
+    if (!st.empty()) n = st[0].ipopt_restarts;
     if (n >= at_least) break;
     std::this_thread::sleep_for(Ms(200));
   }
@@ -62,7 +64,7 @@ uint64_t restarts_on_status(client::Client& c, uint64_t at_least) {
 
 TEST(ConstrainedE2E, ConcurrentConstrainedRequestsFromTwoClientProcessesAllSucceed) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--ipopt-workers", "2"}));
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "2"});
   client::Client probe(client_options(domain));
   ASSERT_TRUE(probe.wait_for_service(Ms(10000)));
   std::vector<std::unique_ptr<Process>> clients;
@@ -72,13 +74,13 @@ TEST(ConstrainedE2E, ConcurrentConstrainedRequestsFromTwoClientProcessesAllSucce
   for (auto& c : clients) EXPECT_EQ(c->wait(Ms(60000)), 0);
   auto st = probe.status(Ms(3000));
   ASSERT_EQ(st.size(), 1u);
-  EXPECT_EQ(st[0].ipopt_workers(), 2);
-  EXPECT_EQ(st[0].ipopt_restarts(), 0u);
+  EXPECT_EQ(st[0].ipopt_workers, 2);
+  EXPECT_EQ(st[0].ipopt_restarts, 0u);
 }
 
 TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheRestart) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--ipopt-workers", "1", "--allow-fault-injection"}));
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "1", "--allow-fault-injection"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   ASSERT_EQ(constrained(c, "").code, Code::nearest_feasible);
@@ -100,7 +102,7 @@ TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheR
 
 TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // Completed: planar, coarse, through the library's whole-job helper.
@@ -110,7 +112,7 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   client::JobOutcome done = client::run_workspace_job(c, "planar", planar, [&](double, double) { ++progress_calls; },
                                                       nullptr);
   ASSERT_EQ(done.code, Code::ok) << done.message;
-  ASSERT_EQ(done.state, contimo_msgs::JOB_COMPLETED);
+  ASSERT_EQ(done.state, client::JobState::completed);
   ASSERT_TRUE(done.workspace);
   const RobotRegistry reg = RobotRegistry::load_directory(default_robot_dir());
   const WorkspaceResult want = analyse_workspace(*reg.find("planar"), planar);
@@ -127,41 +129,41 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
 
   // Cancelled: CDR at 5 mm runs for seconds. Feedback gaps and the cancel's latency measured here.
   std::mutex m;
-  std::vector<std::pair<Clock::time_point, contimo_msgs::JobReply>> fb;
-  c.on_feedback([&](const contimo_msgs::Reply& r) {
+  std::vector<std::pair<Clock::time_point, client::JobInfo>> fb;
+  c.on_feedback([&](const client::JobInfo& j) {
     std::lock_guard<std::mutex> lock(m);
-    if (!r.job().empty()) fb.emplace_back(Clock::now(), r.job()[0]);
+    fb.emplace_back(Clock::now(), j);
   });
   WorkspaceRequest cdr;
   cdr.resolution = 0.005;
   const client::Result start = c.job_start_workspace("cdr", cdr);
   ASSERT_EQ(start.code, Code::ok) << start.message;
-  const uint64_t id = client::job_of(start)->job_id();
+  const uint64_t id = client::job_of(start)->job_id;
   const auto t_start = Clock::now();
   std::this_thread::sleep_for(Ms(2500));
   const auto t_cancel = Clock::now();
   ASSERT_EQ(c.job_cancel(id).code, Code::ok);
   std::optional<Clock::time_point> t_end;
-  int32_t end_state = -1;
+  client::JobState end_state = client::JobState::running;  // set with t_end
   while (!t_end && Clock::now() - t_cancel < Ms(2000)) {
     std::this_thread::sleep_for(Ms(1));
     std::lock_guard<std::mutex> lock(m);
     for (const auto& [t, j] : fb)
-      if (j.job_id() == id && j.state() != contimo_msgs::JOB_RUNNING) {
+      if (j.job_id == id && j.state != client::JobState::running) {
         t_end = t;
-        end_state = j.state();
+        end_state = j.state;
       }
   }
   c.on_feedback({});
   ASSERT_TRUE(t_end);
-  EXPECT_EQ(end_state, contimo_msgs::JOB_CANCELLED);
+  EXPECT_EQ(end_state, client::JobState::cancelled);
   const double cancel_ms = std::chrono::duration<double, std::milli>(*t_end - t_cancel).count();
   std::printf("over DDS: cancel sent -> final feedback 'cancelled' in %.1f ms\n", cancel_ms);
   EXPECT_LT(cancel_ms, 100.0);
   Clock::time_point last = t_start;
   int running = 0;
   for (const auto& [t, j] : fb) {
-    if (j.job_id() != id || t > t_cancel) continue;
+    if (j.job_id != id || t > t_cancel) continue;
     ++running;
     EXPECT_LT(std::chrono::duration<double>(t - last).count(), 1.0);
     last = t;
@@ -169,7 +171,7 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   EXPECT_GE(running, 3);
   auto st = c.status(Ms(3000));
   ASSERT_EQ(st.size(), 1u);
-  EXPECT_EQ(st[0].ipopt_workers(), 0);
+  EXPECT_EQ(st[0].ipopt_workers, 0);
 }
 
 //! A command's stdout (its exit status is not compared here).
@@ -188,7 +190,7 @@ nlohmann::json without_times(nlohmann::json j) {
 
 TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--ipopt-workers", "1"}));
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "1"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const std::string cli = std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) + " --timeout 10 ";
@@ -206,7 +208,7 @@ TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
 // Ctrl-C on `contimo workspace` (daemon mode) cancels the daemon's job and exits 130.
 TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--ipopt-workers", "0"}));
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   Process cli({"/bin/sh", "-c",
@@ -214,7 +216,7 @@ TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
                    " workspace --robot cdr --resolution 0.005 >/dev/null 2>&1"});
   auto jobs_running = [&] {
     auto st = c.status(Ms(1500));
-    return st.empty() ? -1 : st[0].jobs_running();
+    return st.empty() ? -1 : st[0].jobs_running;
   };
   const auto end = Clock::now() + Ms(8000);
   while (jobs_running() != 1 && Clock::now() < end) std::this_thread::sleep_for(Ms(100));
@@ -226,9 +228,9 @@ TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
   EXPECT_EQ(jobs_running(), 0);
   auto st = c.status(Ms(1500));
   ASSERT_EQ(st.size(), 1u);
-  EXPECT_EQ(st[0].jobs_kept(), 1);
+  EXPECT_EQ(st[0].jobs_kept, 1);
   bool cancel_counted = false;
-  for (const auto& k : st[0].counts()) cancel_counted = cancel_counted || (k.op() == "job_cancel" && k.count() == 1);
+  for (const auto& k : st[0].counts) cancel_counted = cancel_counted || (k.op == "job_cancel" && k.count == 1);
   EXPECT_TRUE(cancel_counted);
 }
 

@@ -10,9 +10,6 @@
 #include "contimo_wire/kinetostatic_wire.hpp"
 #include "support/daemon.hpp"
 
-// ASan: Fast DDS 2.9.1 frees with the wrong size in delete_datareader (see test_e2e.cpp).
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
-
 namespace {
 
 using namespace contimo;
@@ -20,6 +17,7 @@ using client::Code;
 
 using test_support::client_options;
 using test_support::CommandOutput;
+using test_support::Daemon;
 using test_support::Process;
 
 int test_domain() { return test_support::test_domain(160, 60); }  // 160..219: clear of test_e2e's 10..159
@@ -40,7 +38,7 @@ const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient) {
   const int domain = test_domain();
-  Process daemon(test_support::contimod_args(domain, "warn"));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(10000)));
   const KinetostaticModel model(RobotRegistry::load_directory(default_robot_dir()).find("cdr")->description());
@@ -53,14 +51,14 @@ TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient)
   const client::Result first = c.kinetostatic_ik("cdr", q, call);
   ASSERT_EQ(first.code, Code::ok) << first.message;
   ASSERT_TRUE(first.reply);
-  const KinetostaticResult got = client::kinetostatic_result(first);
+  const KinetostaticResult got = client::kinetostatic_of(first);
   const KinetostaticResult want = model.ik(q);
   EXPECT_EQ(got.actuation, want.actuation);
   EXPECT_EQ(got.compliance, want.compliance);
   EXPECT_EQ(got.translators[1].tip_force, want.translators[1].tip_force);
   EXPECT_EQ(got.seed_source, SeedSource::default_seed);
   q.target += Vec3(0.003, -0.002, 0.001);
-  const KinetostaticResult warm = client::kinetostatic_result(c.kinetostatic_ik("cdr", q, call));
+  const KinetostaticResult warm = client::kinetostatic_of(c.kinetostatic_ik("cdr", q, call));
   EXPECT_EQ(warm.status, Status::ok) << warm.message;
   EXPECT_EQ(warm.seed_source, SeedSource::client_cache);
   EXPECT_LT(warm.iterations, want.iterations);
@@ -68,7 +66,7 @@ TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient)
   KinetostaticFkRequest f;
   f.actuation = warm.actuation;
   f.load = q.load;
-  const KinetostaticResult back = client::kinetostatic_result(c.kinetostatic_fk("cdr", f, call));
+  const KinetostaticResult back = client::kinetostatic_of(c.kinetostatic_fk("cdr", f, call));
   ASSERT_EQ(back.status, Status::ok) << back.message;
   EXPECT_LT((back.pose - q.target).norm(), 1e-9);
   // A bad load is refused before solving, and the daemon keeps serving.
@@ -81,8 +79,8 @@ TEST(KinetostaticE2E, TheDaemonAnswersAsTheInProcessModelAndWarmStartsPerClient)
 
 TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
   const int domain = test_domain();
-  Process daemon(test_support::contimod_args(domain, "warn"));
-  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(10000)));
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
   const std::string remote = "--domain " + std::to_string(domain) + " --timeout 10 ";
   const std::string cases[] = {
       "ik --robot cdr --position 0.075,0,-0.175 --model kinetostatic --load 0,0,-9.81 --moment 0,0.1,0 --json",

@@ -17,8 +17,6 @@
 #include "support/daemon.hpp"
 #include "support/hostile.hpp"
 
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
-
 namespace {
 
 using namespace contimo;
@@ -26,31 +24,43 @@ using client::Code;
 using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::milliseconds;
 using test_support::client_options;
+using test_support::Daemon;
 using test_support::field;
 using test_support::Process;
 using test_support::run_command;
 using test_support::status_count;
 using test_support::wait_status;
-using Status = contimo_msgs::ServiceStatus;
+using Status = client::ServiceStatus;
 
-//! 10..159, shared with test_e2e: every test of both executables is RUN_SERIAL, so no two daemons of this build
-//! run at once; the pid spreads other builds' runs over the range.
-int test_domain() { return test_support::test_domain(10, 150); }
-
-std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  return test_support::contimod_args(domain, "warn", std::move(extra));
-}
+int test_domain() { return test_support::core_domain(); }  // shared with test_e2e
 
 std::string attacker(int domain, const std::string& args) {
   return std::string(ATTACKER_PATH) + " --domain " + std::to_string(domain) + " " + args;
 }
 
+//! contimo_attacker in the background: `args` after a --ready-file of its own, its stdout to `output`.
+class BackgroundAttacker : public Process {
+ public:
+  BackgroundAttacker(int domain, const std::string& name, const std::string& args,
+                     const std::string& output = "/dev/null")
+      : BackgroundAttacker(test_support::temp_path(name), domain, args, output) {}
+  //! Waits (bounded) until it has made its endpoints: it writes the ready file then.
+  bool ready(Ms timeout = Ms(15000)) const { return test_support::wait_file(ready_file_, timeout); }
+
+ private:
+  BackgroundAttacker(std::string ready_file, int domain, const std::string& args, const std::string& output)
+      : Process({"/bin/sh", "-c",
+                 "exec " + attacker(domain, "--ready-file " + ready_file + " " + args) + " >" + output}),
+        ready_file_(std::move(ready_file)) {}
+  std::string ready_file_;
+};
+
 const Vec3 cdr_target(0.075, 0.0, -0.175);
 
 //! The daemon runs and answers an ik of a fresh client at once.
-void expect_serving(Process& daemon, int domain) {
+void expect_serving(Daemon& daemon) {
   EXPECT_TRUE(daemon.running()) << "the daemon died";
-  client::Client fresh(client_options(domain));
+  client::Client fresh(client_options(daemon.domain()));
   ASSERT_TRUE(fresh.wait_for_service(Ms(10000))) << "a fresh client found no service";
   const client::Result r = fresh.ik("cdr", IkRequest{cdr_target, std::nullopt});
   EXPECT_EQ(r.code, Code::ok) << r.message;
@@ -163,7 +173,7 @@ TEST(Hostile, HandMadeCdrIsTheGeneratedSerializersAndTheGuardedTypeCatchesWhatIt
 
 TEST(Hostile, MalformedRequestsAreDroppedAndCountedAndTheDaemonServesOn) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(c);
@@ -181,40 +191,40 @@ TEST(Hostile, MalformedRequestsAreDroppedAndCountedAndTheDaemonServesOn) {
   ASSERT_EQ(lies.status, 0) << lies.out;
   EXPECT_EQ(field(lies.out, "replies"), 0) << lies.out;
   expected += 5;
-  const auto st = wait_status(c, [&](const Status& s) { return s.malformed() >= s0->malformed() + expected; },
+  const auto st = wait_status(c, [&](const Status& s) { return s.malformed >= s0->malformed + expected; },
                               Ms(10000));
   ASSERT_TRUE(st);
-  EXPECT_EQ(st->malformed() - s0->malformed(), expected);
-  expect_serving(daemon, domain);
+  EXPECT_EQ(st->malformed - s0->malformed, expected);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, BadEnumValuesAreRefusedInvalidRequest) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
   const auto out = run_command(attacker(domain, "bad-enum --count 8"));
   ASSERT_EQ(out.status, 0) << out.out;
   EXPECT_EQ(field(out.out, "replies"), 8) << out.out;
   EXPECT_EQ(status_count(out.out, "4"), 8) << "every bad enum must be invalid_request: " << out.out;
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, SequencesPastTheirIdlBoundAreRefusedInvalidRequest) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
   const auto out = run_command(attacker(domain, "seq-overflow"));
   ASSERT_EQ(out.status, 0) << out.out;
   for (const char* c : {"input=17", "seed=17", "ping-input=17", "load=2", "gravity_direction=4", "constrained=2",
                         "job=2"})
     EXPECT_NE(out.out.find(std::string("case ") + c + " status 4"), std::string::npos)
         << c << " was not refused invalid_request:\n" << out.out;
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, OversizedRequestsAreDroppedBeforeTheyCostMemory) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // Under the 96 KiB slot: delivered and refused for its motion spec (over 64 KiB).
@@ -232,16 +242,16 @@ TEST(Hostile, OversizedRequestsAreDroppedBeforeTheyCostMemory) {
   EXPECT_LT(rss1 - rss0, 8 * 1024) << "the daemon allocated the oversized requests";
   const auto st = test_support::daemon_status(c);
   ASSERT_TRUE(st);
-  std::printf("status: oversized %llu, malformed %llu\n", static_cast<unsigned long long>(st->oversized()),
-              static_cast<unsigned long long>(st->malformed()));
-  expect_serving(daemon, domain);
+  std::printf("status: oversized %llu, malformed %llu\n", static_cast<unsigned long long>(st->oversized),
+              static_cast<unsigned long long>(st->malformed));
+  expect_serving(daemon);
 }
 
 // --- promise 2: type objects ----------------------------------------------------------------------------------
 
 TEST(Hostile, ATypeAnnouncedWithItsTypeObjectsDoesNotCrashTheDaemon) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // Without the stranger: nothing on the domain carries type information (contimod and the client publish none).
@@ -251,16 +261,14 @@ TEST(Hostile, ATypeAnnouncedWithItsTypeObjectsDoesNotCrashTheDaemon) {
   EXPECT_GT(field(quiet.out, "writers"), 0) << quiet.out;
   EXPECT_EQ(field(quiet.out, "with_type_info"), 0) << "someone announces type objects: " << quiet.out;
 
-  const std::string ready = test_support::temp_path("stranger");
-  Process stranger({"/bin/sh", "-c",
-                    "exec " + attacker(domain, "--ready-file " + ready + " stranger-type --seconds 4") + " >/dev/null"});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(10000)));
+  BackgroundAttacker stranger(domain, "stranger", "stranger-type --seconds 4");
+  ASSERT_TRUE(stranger.ready(Ms(10000)));
   // A plain participant sees the stranger's endpoints with their type information: the attack is on the wire.
   const auto seen = run_command(attacker(domain, "plain --seconds 1.5"));
   EXPECT_GT(field(seen.out, "with_type_info"), 0) << "the stranger's type objects were not announced: " << seen.out;
   for (int i = 0; i < 20; ++i) EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
   EXPECT_EQ(stranger.wait(Ms(15000)), 0);
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 // --- promise 3: isolation ---------------------------------------------------------------------------------------
@@ -273,7 +281,7 @@ std::string csv(const Vec3& v) {
 
 TEST(Hostile, ASpoofedRequestGetsNoReplyAndLeavesTheVictimsWarmStartAlone) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client victim(client_options(domain)), control(client_options(domain));
   ASSERT_TRUE(victim.wait_for_service(Ms(10000)));
   ASSERT_TRUE(control.wait_for_service(Ms(10000)));
@@ -299,9 +307,9 @@ TEST(Hostile, ASpoofedRequestGetsNoReplyAndLeavesTheVictimsWarmStartAlone) {
                                                     " --seed " + csv(seed_b) + " --count 3"));
   ASSERT_EQ(out.status, 0) << out.out;
   EXPECT_EQ(field(out.out, "acknowledged"), 1) << out.out;
-  const auto st = wait_status(status, [&](const Status& s) { return s.spoofed() >= s0->spoofed() + 3; }, Ms(10000));
+  const auto st = wait_status(status, [&](const Status& s) { return s.spoofed >= s0->spoofed + 3; }, Ms(10000));
   ASSERT_TRUE(st);
-  EXPECT_EQ(st->spoofed() - s0->spoofed(), 3u);
+  EXPECT_EQ(st->spoofed - s0->spoofed, 3u);
 
   const client::Result again = victim.fk("planar", FkRequest{q, FkInput::actuation, std::nullopt});
   ASSERT_EQ(again.code, Code::ok) << again.message;
@@ -311,22 +319,19 @@ TEST(Hostile, ASpoofedRequestGetsNoReplyAndLeavesTheVictimsWarmStartAlone) {
   const client::Counters k = victim.counters();
   EXPECT_EQ(k.misrouted, 0u) << "the victim received a reply it never asked for";
   EXPECT_EQ(k.late, 0u);
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, AnEavesdropperOnAClientsReplyTopicReceivesNothing) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client victim(client_options(domain)), status(client_options(domain));
   ASSERT_TRUE(victim.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(status);
   ASSERT_TRUE(s0);
-  const std::string ready = test_support::temp_path("eavesdrop");
   const std::string report = test_support::temp_path("eavesdrop.out");
-  Process spy({"/bin/sh", "-c",
-               "exec " + attacker(domain, "--ready-file " + ready + " eavesdrop --victim " + victim.client_id() +
-                                              " --seconds 4") + " >" + report});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(10000)));
+  BackgroundAttacker spy(domain, "eavesdrop", "eavesdrop --victim " + victim.client_id() + " --seconds 4", report);
+  ASSERT_TRUE(spy.ready(Ms(10000)));
   // The daemon learns of the foreign reader by discovery; a reply written before that would reach the spy. Once it
   // knows, the victim's calls are withheld (time out): wait for the first withheld one, then count.
   client::CallOptions quick;
@@ -334,9 +339,9 @@ TEST(Hostile, AnEavesdropperOnAClientsReplyTopicReceivesNothing) {
   int timeouts = 0;
   for (int i = 0; i < 6; ++i) timeouts += victim.ping(quick).code == Code::timeout;
   EXPECT_GE(timeouts, 5) << "the victim was served while a foreign reader was on its topic";
-  const auto st = wait_status(status, [&](const Status& s) { return s.withheld() > s0->withheld(); }, Ms(5000));
+  const auto st = wait_status(status, [&](const Status& s) { return s.withheld > s0->withheld; }, Ms(5000));
   ASSERT_TRUE(st);
-  EXPECT_GT(st->withheld(), s0->withheld());
+  EXPECT_GT(st->withheld, s0->withheld);
   EXPECT_EQ(spy.wait(Ms(15000)), 0);
   const auto text = run_command("cat " + report).out;
   EXPECT_EQ(field(text, "samples"), 0) << "the eavesdropper received the victim's replies: " << text;
@@ -344,12 +349,12 @@ TEST(Hostile, AnEavesdropperOnAClientsReplyTopicReceivesNothing) {
   Code again = Code::timeout;
   for (int i = 0; i < 30 && again != Code::ok; ++i) again = victim.ping(quick).code;
   EXPECT_EQ(again, Code::ok);
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, AJobCancelFromAnotherParticipantIsRefusedAndTheJobGoesOn) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--max-jobs", "1"}));
+  Daemon daemon(domain, {"--max-jobs", "1"});
   client::Client owner(client_options(domain));
   ASSERT_TRUE(owner.wait_for_service(Ms(10000)));
   WorkspaceRequest w;
@@ -358,74 +363,68 @@ TEST(Hostile, AJobCancelFromAnotherParticipantIsRefusedAndTheJobGoesOn) {
   ASSERT_EQ(started.code, Code::ok) << started.message;
   const auto job = client::job_of(started);
   ASSERT_TRUE(job);
-  const auto out = run_command(attacker(domain, "cancel --job " + std::to_string(job->job_id())));
+  const auto out = run_command(attacker(domain, "cancel --job " + std::to_string(job->job_id)));
   ASSERT_EQ(out.status, 0) << out.out;
   EXPECT_EQ(status_count(out.out, "4"), 1) << "a foreign cancel was not refused: " << out.out;
-  const auto r1 = client::job_of(owner.job_result(job->job_id()));
+  const auto r1 = client::job_of(owner.job_result(job->job_id));
   ASSERT_TRUE(r1);
-  EXPECT_EQ(r1->state(), contimo_msgs::JOB_RUNNING);
+  EXPECT_EQ(r1->state, client::JobState::running);
   // Still running, and progressing, after the refused cancel's 10 ms poll.
-  double p2 = r1->progress();
-  for (int i = 0; i < 100 && p2 <= r1->progress(); ++i) {
+  double p2 = r1->progress;
+  for (int i = 0; i < 100 && p2 <= r1->progress; ++i) {
     std::this_thread::sleep_for(Ms(20));
-    const auto r = client::job_of(owner.job_result(job->job_id()));
+    const auto r = client::job_of(owner.job_result(job->job_id));
     ASSERT_TRUE(r);
-    ASSERT_EQ(r->state(), contimo_msgs::JOB_RUNNING);
-    p2 = r->progress();
+    ASSERT_EQ(r->state, client::JobState::running);
+    p2 = r->progress;
   }
-  EXPECT_GT(p2, r1->progress());
-  EXPECT_EQ(owner.job_cancel(job->job_id()).code, Code::ok);  // the owner may
-  expect_serving(daemon, domain);
+  EXPECT_GT(p2, r1->progress);
+  EXPECT_EQ(owner.job_cancel(job->job_id).code, Code::ok);  // the owner may
+  expect_serving(daemon);
 }
 
 // --- promise 4: per-client bounds -------------------------------------------------------------------------------
 
 TEST(Hostile, IdleReplyReadersCannotLockClientsOut) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--max-clients", "16"}));
+  Daemon daemon(domain, {"--max-clients", "16"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(c);
   ASSERT_TRUE(s0);
   // 40 idle readers over 10 participants (4 each: within the per-participant cap), then 8 on one participant.
-  const std::string ready = test_support::temp_path("idle");
-  Process idle({"/bin/sh", "-c",
-                "exec " + attacker(domain, "--tag a --ready-file " + ready + " idle-readers 40 --participants 10 "
-                                           "--seconds 20") + " >/dev/null"});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(15000)));
-  const auto full = wait_status(c, [&](const Status& s) { return s.evicted_clients() >= s0->evicted_clients() + 24; },
+  BackgroundAttacker idle(domain, "idle", "--tag a idle-readers 40 --participants 10 --seconds 20");
+  ASSERT_TRUE(idle.ready());
+  const auto full = wait_status(c, [&](const Status& s) { return s.evicted_clients >= s0->evicted_clients + 24; },
                                 Ms(15000));
   ASSERT_TRUE(full);
-  EXPECT_LE(full->clients(), 16);
-  EXPECT_GE(full->evicted_clients() - s0->evicted_clients(), 24u) << "40 + 1 routes into 16 evict at least 25";
+  EXPECT_LE(full->clients, 16);
+  EXPECT_GE(full->evicted_clients - s0->evicted_clients, 24u) << "40 + 1 routes into 16 evict at least 25";
   // The client that was answered before stays routed (never-used routes go first) and is served.
   EXPECT_EQ(c.ik("cdr", IkRequest{cdr_target, std::nullopt}).code, Code::ok);
   // New clients get routes, and answers.
-  for (int i = 0; i < 3; ++i) expect_serving(daemon, domain);
+  for (int i = 0; i < 3; ++i) expect_serving(daemon);
   const std::string ready2 = test_support::temp_path("idle2");
   const auto one = run_command(attacker(domain, "--tag b --ready-file " + ready2 + " idle-readers 8 --participants 1 "
                                                 "--seconds 3"));
   EXPECT_EQ(one.status, 0) << one.out;
-  const auto capped = wait_status(c, [&](const Status& s) { return s.refused_clients() >= s0->refused_clients() + 4; },
+  const auto capped = wait_status(c, [&](const Status& s) { return s.refused_clients >= s0->refused_clients + 4; },
                                   Ms(10000));
   ASSERT_TRUE(capped);
-  EXPECT_GE(capped->refused_clients() - s0->refused_clients(), 4u) << "one participant got more than 4 routes";
-  EXPECT_LE(capped->clients(), 16);
-  expect_serving(daemon, domain);
+  EXPECT_GE(capped->refused_clients - s0->refused_clients, 4u) << "one participant got more than 4 routes";
+  EXPECT_LE(capped->clients, 16);
+  expect_serving(daemon);
 }
 
 TEST(Hostile, APlanFloodFromOneClientDoesNotStarveAnother) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client normal(client_options(domain));
   ASSERT_TRUE(normal.wait_for_service(Ms(10000)));
-  const std::string ready = test_support::temp_path("flood");
   const std::string report = test_support::temp_path("flood.out");
   // 300 loaded plans of ~2000 samples (~0.2 s of CPU each), reported after 20 s.
-  Process flood({"/bin/sh", "-c",
-                 "exec " + attacker(domain, "--ready-file " + ready + " flood-plans 300 --length 0.04 --for-s 20") +
-                     " >" + report});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(15000)));
+  BackgroundAttacker flood(domain, "flood", "flood-plans 300 --length 0.04 --for-s 20", report);
+  ASSERT_TRUE(flood.ready());
   client::CallOptions o;
   o.timeout = Ms(2000);
   std::vector<double> rtt;
@@ -450,28 +449,25 @@ TEST(Hostile, APlanFloodFromOneClientDoesNotStarveAnother) {
   // overloaded): the exact share is the engine test's (Engine.AFloodOfPlansFromOneClientDoesNotQueue...).
   EXPECT_GT(status_count(text, "overloaded"), 0) << text;
   EXPECT_EQ(status_count(text, "timeout"), 0) << text;
-  expect_serving(daemon, domain);
+  expect_serving(daemon);
 }
 
 // --- promise 7: a frozen client -----------------------------------------------------------------------------------
 
 TEST(Hostile, AFrozenClientCostsBoundedMemoryAndNothingAfterItsLease) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // The first status sample a new reader gets is the last one published (TRANSIENT_LOCAL), possibly from before
   // c's route existed: wait for the one that counts c (the only client so far).
-  const auto s0 = wait_status(c, [](const Status& s) { return s.clients() == 1; }, Ms(5000));
+  const auto s0 = wait_status(c, [](const Status& s) { return s.clients == 1; }, Ms(5000));
   ASSERT_TRUE(s0);
-  ASSERT_EQ(s0->clients(), 1);
+  ASSERT_EQ(s0->clients, 1);
   // Large replies (5000-sample plans, 0.7 MB) outstanding when it stops acknowledging.
-  const std::string ready = test_support::temp_path("frozen");
-  Process frozen({"/bin/sh", "-c",
-                  "exec " + attacker(domain, "--ready-file " + ready + " flood-plans 64 --big --for-s 60") +
-                      " >/dev/null"});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(15000)));
-  ASSERT_TRUE(wait_status(c, [&](const Status& s) { return s.clients() >= s0->clients() + 1; }, Ms(5000)));
+  BackgroundAttacker frozen(domain, "frozen", "flood-plans 64 --big --for-s 60");
+  ASSERT_TRUE(frozen.ready());
+  ASSERT_TRUE(wait_status(c, [&](const Status& s) { return s.clients >= s0->clients + 1; }, Ms(5000)));
   std::this_thread::sleep_for(Ms(300));  // let replies stream to it (no condition: any number will do)
   frozen.signal(SIGSTOP);
   const long rss0 = test_support::rss_kb(daemon.pid());
@@ -486,62 +482,52 @@ TEST(Hostile, AFrozenClientCostsBoundedMemoryAndNothingAfterItsLease) {
     peak = std::max(peak, test_support::rss_kb(daemon.pid()));
     if (calls % 50 == 0) {
       const auto st = test_support::daemon_status(c, Ms(1200));
-      gone = st && st->clients() <= s0->clients();
+      gone = st && st->clients <= s0->clients;
     }
   }
-  const auto st = wait_status(c, [&](const Status& s) { return s.clients() <= s0->clients(); }, Ms(8000));
+  const auto st = wait_status(c, [&](const Status& s) { return s.clients <= s0->clients; }, Ms(8000));
   ASSERT_TRUE(st);
-  EXPECT_LE(st->clients(), s0->clients()) << "the frozen client's route outlived its lease";
+  EXPECT_LE(st->clients, s0->clients) << "the frozen client's route outlived its lease";
   std::printf("frozen client: daemon RSS %ld kB at the stop, peak %ld kB (%+ld kB); %d of %d calls of another client ok\n",
               rss0, peak, peak - rss0, ok, calls);
   EXPECT_EQ(ok, calls);
   // 64 replies of 0.7 MB at most in the frozen client's writer: 45 MB is the bound, far less is what it costs.
   EXPECT_LT(peak - rss0, 64 * 1024);
-  const auto t0 = Clock::now();
-  daemon.signal(SIGTERM);
-  EXPECT_EQ(daemon.wait(Ms(5000)), 0);
-  const double exit_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  std::printf("SIGTERM to exit with a frozen client gone: %.0f ms\n", exit_ms);
-  EXPECT_LT(exit_ms, 2000.0);
+  const Daemon::Exit exit = daemon.stop();
+  EXPECT_EQ(exit.status, 0);
+  std::printf("SIGTERM to exit with a frozen client gone: %.0f ms\n", exit.after_ms);
+  EXPECT_LT(exit.after_ms, 2000.0);
 }
 
 TEST(Hostile, SigtermWithAFrozenClientStillExitsWithinTwoSeconds) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(c);
   ASSERT_TRUE(s0);
-  const std::string ready = test_support::temp_path("frozen2");
-  Process frozen({"/bin/sh", "-c",
-                  "exec " + attacker(domain, "--ready-file " + ready + " flood-plans 64 --big --for-s 60") +
-                      " >/dev/null"});
-  ASSERT_TRUE(test_support::wait_file(ready, Ms(15000)));
+  BackgroundAttacker frozen(domain, "frozen2", "flood-plans 64 --big --for-s 60");
+  ASSERT_TRUE(frozen.ready());
   std::this_thread::sleep_for(Ms(300));  // replies stream to it
   frozen.signal(SIGSTOP);
   std::this_thread::sleep_for(Ms(500));  // its unacknowledged replies pile up (still inside its lease)
-  const auto t0 = Clock::now();
-  daemon.signal(SIGTERM);
-  const int status = daemon.wait(Ms(5000));
-  const double exit_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  std::printf("SIGTERM to exit with a frozen client inside its lease: %.0f ms, status %d\n", exit_ms, status);
-  EXPECT_EQ(status, 0);
-  EXPECT_LT(exit_ms, 2000.0);
+  const Daemon::Exit exit = daemon.stop();
+  std::printf("SIGTERM to exit with a frozen client inside its lease: %.0f ms, status %d\n", exit.after_ms,
+              exit.status);
+  EXPECT_EQ(exit.status, 0);
+  EXPECT_LT(exit.after_ms, 2000.0);
 }
 
 // --- promise 8: a client killed while replies stream to it -----------------------------------------------------
 
 TEST(Hostile, AClientKilledWhileRepliesStreamToItDisturbsNobody) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  Daemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   for (int round = 0; round < 3; ++round) {
-    const std::string ready = test_support::temp_path("killed" + std::to_string(round));
-    Process victim({"/bin/sh", "-c",
-                    "exec " + attacker(domain, "--ready-file " + ready + " flood-plans 32 --big --for-s 60") +
-                        " >/dev/null"});
-    ASSERT_TRUE(test_support::wait_file(ready, Ms(15000)));
+    BackgroundAttacker victim(domain, "killed" + std::to_string(round), "flood-plans 32 --big --for-s 60");
+    ASSERT_TRUE(victim.ready());
     std::this_thread::sleep_for(Ms(200 + 150 * round));  // inside the stream of 0.7 MB replies
     victim.signal(SIGKILL);
     EXPECT_EQ(victim.wait(Ms(5000)), 128 + SIGKILL);
@@ -549,7 +535,7 @@ TEST(Hostile, AClientKilledWhileRepliesStreamToItDisturbsNobody) {
     o.timeout = Ms(1000);
     const client::Result r = c.ik("cdr", IkRequest{cdr_target, std::nullopt}, o);
     EXPECT_EQ(r.code, Code::ok) << "round " << round << ": " << r.message;
-    expect_serving(daemon, domain);
+    expect_serving(daemon);
   }
 }
 

@@ -12,10 +12,9 @@
 
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"  // the plan reply's solve time
 #include "contimo_wire/plan_wire.hpp"
 #include "support/daemon.hpp"
-
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }  // see test_e2e.cpp
 
 namespace {
 
@@ -28,10 +27,16 @@ using test_support::CommandOutput;
 using test_support::Process;
 
 //! contimod without its periodic stats log line.
-std::vector<std::string> daemon_args(int domain, std::vector<std::string> extra = {}) {
-  extra.insert(extra.begin(), {"--stats-s", "0"});
-  return test_support::contimod_args(domain, "warn", std::move(extra));
-}
+class PlanDaemon : public test_support::Daemon {
+ public:
+  explicit PlanDaemon(int domain, std::vector<std::string> extra = {}) : Daemon(domain, with_no_stats(std::move(extra))) {}
+
+ private:
+  static std::vector<std::string> with_no_stats(std::vector<std::string> extra) {
+    extra.insert(extra.begin(), {"--stats-s", "0"});
+    return extra;
+  }
+};
 
 int test_domain() { return test_support::test_domain(160, 60); }  // 160..219: clear of test_e2e's 10..159
 
@@ -52,8 +57,8 @@ nlohmann::json without_timing(const std::string& text) {
 
 TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
+  PlanDaemon daemon(domain);
+  ASSERT_TRUE(daemon.answers(client::Millis(15000)));
   const std::string svg_dds = "plan_e2e_dds.svg", svg_local = "plan_e2e_local.svg";
   const std::vector<std::string> commands = {
       "plan --robot planar --circle 0,0,0.05 --v-max 0.05 --a-max 0.25 --json",
@@ -89,8 +94,8 @@ TEST(PlanE2E, ContimoPlanOverTheDaemonPrintsWhatLocalPrints) {
 
 TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
+  PlanDaemon daemon(domain);
+  ASSERT_TRUE(daemon.answers(client::Millis(15000)));
   const CommandOutput local = run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS);
   const CommandOutput dds = run(pnp(domain) + " --json");
   ASSERT_EQ(local.status, 0) << local.out;
@@ -107,8 +112,8 @@ TEST(PlanE2E, ThePickAndPlaceSchedulerOverTheDaemonReportsTheLocalSchedule) {
 
 TEST(PlanE2E, TwoSchedulersAndAnIkClientAtOnceAgainstOneDaemon) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
-  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
+  PlanDaemon daemon(domain);
+  ASSERT_TRUE(daemon.answers(client::Millis(15000)));
   const nlohmann::json want = without_timing(run(std::string(PNP_PATH) + " --local --json --jobs " + PNP_JOBS).out);
   // Both schedulers with every job in flight at once, while a checking ik/fk client runs beside them.
   const std::string check = std::string(CHECK_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --count 300";
@@ -138,7 +143,7 @@ std::string dwell_spec(double dwell_s) {
 
 TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  PlanDaemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
   client::CallOptions o;
@@ -156,7 +161,7 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   EXPECT_EQ(got.samples.back().actuation, want.samples.back().actuation);
   EXPECT_EQ(got.duration, want.duration);
   std::printf("plan reply of 5000 samples: %zu bytes, round trip %.2f ms (planning in the daemon %.2f ms)\n",
-              wire::plan_reply_size(5000), big.round_trip_us / 1000.0, big.reply->solve_time_us() / 1000.0);
+              wire::plan_reply_size(5000), big.round_trip_us / 1000.0, big.reply->msg.solve_time_us() / 1000.0);
 
   // One sample more (and the planner's own 200000 default, and a million asked for): refused at once.
   for (const std::string& spec : {dwell_spec(99.99), dwell_spec(3600.0)}) {
@@ -182,14 +187,14 @@ TEST(PlanE2E, TheLargestReplyIsDeliveredAndALargerPlanIsRefusedCleanly) {
   ASSERT_EQ(r500.code, Code::ok);
   std::printf("plan reply of %zu samples: %zu bytes, round trip %.2f ms (planning in the daemon %.2f ms)\n",
               client::trajectory_of(r500).samples.size(), wire::plan_reply_size(client::trajectory_of(r500).samples.size()),
-              r500.round_trip_us / 1000.0, r500.reply->solve_time_us() / 1000.0);
+              r500.round_trip_us / 1000.0, r500.reply->msg.solve_time_us() / 1000.0);
   EXPECT_TRUE(daemon.running());
 }
 
 TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--max-plan-samples", "80"}));
-  ASSERT_TRUE(test_support::service_answers(domain, client::Millis(15000)));
+  PlanDaemon daemon(domain, {"--max-plan-samples", "80"});
+  ASSERT_TRUE(daemon.answers(client::Millis(15000)));
   const std::string pnp_args = " plan --robot cdr --pick-and-place -0.1,0,-0.225:0.1,0.05,-0.225 --lift 0.04 --v-max 0.4 --a-max 4 --json";
   const CommandOutput fits = run(cli(domain) + pnp_args);  // 72 samples
   EXPECT_EQ(fits.status, 0) << fits.out;
@@ -205,7 +210,7 @@ TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
 // client collects N largest plans one after another (its reply writer keeps up to 512 of them).
 TEST(PlanE2E, DISABLED_DaemonMemoryUnderManyLargestPlans) {
   const int domain = test_domain();
-  Process daemon(daemon_args(domain));
+  PlanDaemon daemon(domain);
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(client::Millis(15000)));
   client::CallOptions o;
@@ -230,7 +235,7 @@ TEST(PlanE2E, TheLargestReplyCrossesSharedMemoryToo) {
   const std::string profile = std::string(CONTIMO_PROFILE_DIR) + "/loopback-shm.xml", spec = "plan_e2e_5000.json";
   std::ofstream(spec) << dwell_spec(99.97);
   const int domain = test_domain();
-  Process daemon(daemon_args(domain, {"--profile", profile}));
+  PlanDaemon daemon(domain, {"--profile", profile});
   const std::string args = " plan --robot cdr --spec " + spec + " --json";
   const CommandOutput local = run(std::string(CONTIMO_CLI_PATH) + " --local" + args);
   const CommandOutput dds = run(cli(domain) + " --profile " + profile + args);

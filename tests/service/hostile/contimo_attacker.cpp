@@ -38,6 +38,7 @@
 #include <fastdds/rtps/common/WriteParams.h>
 
 #include "cdr_builder.hpp"
+#include "contimo.h"  // the replies it reads off its own reply topics
 #include "contimo_client/client.hpp"
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/profile.hpp"
@@ -45,8 +46,6 @@
 #include "raw_request_type.hpp"
 #include "strangerPubSubTypes.h"
 #include "strangerTypeObject.h"
-
-extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
 
 namespace {
 

@@ -14,7 +14,7 @@
 namespace contimo::test_support {
 
 //! The daemon's latest status sample seen by `c` (waits up to `timeout` for one).
-inline std::optional<contimo_msgs::ServiceStatus> daemon_status(client::Client& c,
+inline std::optional<client::ServiceStatus> daemon_status(client::Client& c,
                                                                 client::Millis timeout = client::Millis(3000)) {
   auto all = c.status(timeout);
   if (all.empty()) return std::nullopt;
@@ -23,11 +23,11 @@ inline std::optional<contimo_msgs::ServiceStatus> daemon_status(client::Client& 
 
 //! Waits (at most `timeout`) for a status sample that satisfies `pred` (the daemon publishes one a second); the
 //! last sample seen either way.
-inline std::optional<contimo_msgs::ServiceStatus> wait_status(
-    client::Client& c, const std::function<bool(const contimo_msgs::ServiceStatus&)>& pred,
+inline std::optional<client::ServiceStatus> wait_status(
+    client::Client& c, const std::function<bool(const client::ServiceStatus&)>& pred,
     std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
-  std::optional<contimo_msgs::ServiceStatus> last;
+  std::optional<client::ServiceStatus> last;
   while (std::chrono::steady_clock::now() < end) {
     if (auto st = daemon_status(c, client::Millis(1500))) {
       last = st;

@@ -1,0 +1,19 @@
+# The wire format, pinned: golden CDR bytes of representative requests, replies and a status sample
+# (golden/*.hex, written once by contimo_make_wire_golden from golden_messages.cpp and committed). test_wire_golden
+# checks today's types read them as the same messages and write the same bytes; the service test
+# test_wire_compat (tests/service) sends the golden requests to a real contimod, as a client built before a
+# change would, and decodes its replies.
+add_library(contimo_wire_golden STATIC golden_messages.cpp)
+target_include_directories(contimo_wire_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(contimo_wire_golden PUBLIC contimo::idl)
+contimo_target_options(contimo_wire_golden)
+
+add_executable(contimo_make_wire_golden make_golden.cpp)
+target_link_libraries(contimo_make_wire_golden PRIVATE contimo_wire_golden)
+contimo_target_options(contimo_make_wire_golden)
+
+add_executable(test_wire_golden test_wire_golden.cpp)
+target_link_libraries(test_wire_golden PRIVATE contimo_wire_golden contimo::client GTest::gtest_main)
+target_compile_definitions(test_wire_golden PRIVATE CONTIMO_WIRE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+contimo_target_options(test_wire_golden)
+gtest_discover_tests(test_wire_golden DISCOVERY_TIMEOUT 30 PROPERTIES LABELS wire TIMEOUT 30)
