@@ -32,7 +32,8 @@ static_assert(same(contimo_msgs::STATUS_INTERNAL, Code::internal));
 // The solver's statuses are the first codes (to_code and the decoders cast).
 constexpr bool same(Status s, Code c) { return static_cast<int32_t>(s) == static_cast<int32_t>(c); }
 static_assert(same(Status::ok, Code::ok) && same(Status::unreachable, Code::unreachable) &&
-              same(Status::limit_violation, Code::limit_violation) && same(Status::not_converged, Code::not_converged) &&
+              same(Status::limit_violation, Code::limit_violation) &&
+              same(Status::not_converged, Code::not_converged) &&
               same(Status::invalid_request, Code::invalid_request) &&
               same(Status::nearest_feasible, Code::nearest_feasible) && same(Status::singular, Code::singular));
 

@@ -186,6 +186,9 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "endforeach()\n"
      "foreach(t IN LISTS test_service_churn_TESTS)\n"
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;churn\")\n"
+     "endforeach()\n"
+     "foreach(t IN LISTS test_service_wire_compat_TESTS)\n"
+     "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;wire\")\n"
      "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
 

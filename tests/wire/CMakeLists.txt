@@ -17,3 +17,12 @@ target_link_libraries(test_wire_golden PRIVATE contimo_wire_golden contimo::clie
 target_compile_definitions(test_wire_golden PRIVATE CONTIMO_WIRE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 contimo_target_options(test_wire_golden)
 gtest_discover_tests(test_wire_golden DISCOVERY_TIMEOUT 30 PROPERTIES LABELS wire TIMEOUT 30)
+
+# client.hpp stays free of the generated types: preprocessed with every include folder its users get (the
+# generated one too, so an include of contimo.h would resolve and be seen).
+add_test(NAME wire.ClientHeaderNamesNoIdlType
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:contimo_client,INCLUDE_DIRECTORIES>,|>"
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/client_header_only.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_client_header.cmake)
+set_tests_properties(wire.ClientHeaderNamesNoIdlType PROPERTIES LABELS wire TIMEOUT 60)
