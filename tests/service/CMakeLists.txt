@@ -162,6 +162,18 @@ add_test(NAME service.netns.PacketLossAndDelay
 set_tests_properties(service.netns.PacketLossAndDelay PROPERTIES LABELS netns TIMEOUT 240 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
+# Wire compatibility: the golden request bytes (tests/wire/golden/) from a raw writer to a real contimod, the replies
+# decoded by today's client (RUN_SERIAL: a daemon of its own, timing-free but on the e2e domains).
+add_executable(test_service_wire_compat test_wire_compat.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_wire_compat PRIVATE contimo::client contimo_wire_golden GTest::gtest_main)
+target_include_directories(test_service_wire_compat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_service_wire_compat PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                           CONTIMO_WIRE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/wire/golden")
+add_dependencies(test_service_wire_compat contimod contimo-ipopt-worker)
+contimo_target_options(test_service_wire_compat)
+gtest_discover_tests(test_service_wire_compat DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
 # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
 # named b), so the kinetostatic and constrained service tests get their extra labels from a CTest include file
 # that runs after the discovered tests are defined (TEST_INCLUDE_FILES are read in order).
@@ -191,15 +203,3 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;wire\")\n"
      "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABELS_FILE})
-
-# Wire compatibility: the golden request bytes (tests/wire/golden/) from a raw writer to a real contimod, the replies
-# decoded by today's client (RUN_SERIAL: a daemon of its own, timing-free but on the e2e domains).
-add_executable(test_service_wire_compat test_wire_compat.cpp ${CONTIMO_DDS_TEST_SOURCES})
-target_link_libraries(test_service_wire_compat PRIVATE contimo::client contimo_wire_golden GTest::gtest_main)
-target_include_directories(test_service_wire_compat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_service_wire_compat PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
-                           CONTIMO_WIRE_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/wire/golden")
-add_dependencies(test_service_wire_compat contimod contimo-ipopt-worker)
-contimo_target_options(test_service_wire_compat)
-gtest_discover_tests(test_service_wire_compat DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
