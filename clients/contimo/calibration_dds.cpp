@@ -12,6 +12,7 @@ namespace contimo::cli {
 namespace {
 
 using client::Code;
+using wire::JobState;
 
 class DdsCalibration final : public CalibrationRemote {
  public:
@@ -53,9 +54,9 @@ class DdsCalibration final : public CalibrationRemote {
       failed.message = job.message;
       throw service_failure(failed);
     }
-    if (job.state == contimo_msgs::JOB_COMPLETED && job.result) return std::move(*job.result);
-    if (job.state == contimo_msgs::JOB_CANCELLED) return nullptr;
-    throw std::runtime_error(std::string("the daemon's job ") + wire::job_state_name(job.state) +
+    if (job.state == JobState::completed && job.result) return std::move(*job.result);
+    if (job.state == JobState::cancelled) return nullptr;
+    throw std::runtime_error(std::string("the daemon's job ") + (job.state ? wire::to_string(*job.state) : "never started") +
                              (job.message.empty() ? "" : ": " + job.message));
   }
 

@@ -2,6 +2,7 @@
 // Every number is checked for type, finiteness and range here, before the daemon allocates anything for it:
 // a peer's JSON must not reach the solver with a NaN, a 10^9-cell grid or a 2^31 step count.
 #include "contimo_wire/calibration_wire.hpp"
+#include "contimo_wire/calibration_validate.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "contimo_wire/wire.hpp"
 
 namespace contimo::wire {
+static_assert(max_goal_length == max_motion_spec_length, "a goal is a motion_spec");
 namespace {
 
 using nlohmann::json;

@@ -1,6 +1,6 @@
 #include "contimo_wire/wire.hpp"
 
-#include "contimo_wire/calibration_wire.hpp"
+#include "contimo_wire/calibration_validate.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"

@@ -14,6 +14,7 @@
 
 #include "contimo_client/calibration.hpp"
 #include "contimo_client/client.hpp"
+#include "contimo_client/raw.hpp"
 #include "support/daemon.hpp"
 
 extern "C" const char* __asan_default_options() { return "new_delete_type_mismatch=0"; }
@@ -110,8 +111,8 @@ TEST(CalibrationE2E, OnlyTheOwnerMayCancelACalibrateJob) {
   ASSERT_TRUE(owner.wait_for_service(Ms(10000)));
   ASSERT_TRUE(other.wait_for_service(Ms(10000)));
   std::atomic<int32_t> final_state{-1};
-  owner.on_feedback([&](const contimo_msgs::Reply& r) {
-    if (!r.job().empty() && r.job()[0].state() != contimo_msgs::JOB_RUNNING) final_state = r.job()[0].state();
+  owner.on_feedback([&](const client::JobInfo& j) {
+    if (!wire::is_active(j.state)) final_state = static_cast<int32_t>(j.state);
   });
   wire::CalibrateGoal goal{read_file(data), "calibration.csv", 0, 0.0};
   client::CallOptions o;
@@ -120,19 +121,20 @@ TEST(CalibrationE2E, OnlyTheOwnerMayCancelACalibrateJob) {
   ASSERT_TRUE(started.ok()) << started.message;
   const auto job = client::job_of(started);
   ASSERT_TRUE(job);
-  EXPECT_EQ(job->kind(), contimo_msgs::JOB_CALIBRATE);
+  ASSERT_TRUE(client::raw::reply_of(started));
+  EXPECT_EQ(client::raw::reply_of(started)->job()[0].kind(), contimo_msgs::JOB_CALIBRATE);
   // A fit of all 13 families takes ~0.2 s; both cancels take a round trip each (~1 ms).
-  const client::Result foreign = other.job_cancel(job->job_id(), o);
+  const client::Result foreign = other.job_cancel(job->job_id, o);
   EXPECT_EQ(foreign.code, Code::invalid_request);
   EXPECT_NE(foreign.message.find("only the client that started"), std::string::npos) << foreign.message;
-  const client::Result own = owner.job_cancel(job->job_id(), o);
+  const client::Result own = owner.job_cancel(job->job_id, o);
   ASSERT_TRUE(own.ok()) << own.message;
   const auto end = Clock::now() + Ms(5000);
   while (final_state.load() < 0 && Clock::now() < end) std::this_thread::sleep_for(Ms(10));
-  EXPECT_EQ(final_state.load(), contimo_msgs::JOB_CANCELLED);
-  const client::Result result = owner.job_result(job->job_id(), o);
+  EXPECT_EQ(final_state.load(), static_cast<int32_t>(client::JobState::cancelled));
+  const client::Result result = owner.job_result(job->job_id, o);
   ASSERT_TRUE(result.ok());
-  EXPECT_EQ(client::job_of(result)->state(), contimo_msgs::JOB_CANCELLED);
+  EXPECT_EQ(client::job_of(result)->state, client::JobState::cancelled);
   EXPECT_FALSE(client::calibration_of(result));  // a cancelled job has no result
   owner.on_feedback({});
 }

@@ -1,5 +1,6 @@
 // Calibrate and backlash jobs and the evaluate request (contimo_client/calibration.hpp).
 #include "contimo_client/calibration.hpp"
+#include "contimo_client/raw.hpp"
 
 #include <condition_variable>
 #include <map>
@@ -17,9 +18,9 @@ Result refused(std::string message) {
 
 // The goal's JSON, or the refusal the daemon would give (too big), without a round trip.
 std::optional<Result> too_big(const std::string& text, const char* what) {
-  if (text.size() <= wire::max_motion_spec_length) return std::nullopt;
+  if (text.size() <= wire::max_goal_length) return std::nullopt;
   return refused(std::string(what) + ": the goal is " + std::to_string(text.size()) + " bytes, more than " +
-                 std::to_string(wire::max_motion_spec_length) +
+                 std::to_string(wire::max_goal_length) +
                  " (the measurements travel inline: use a smaller file, or --local)");
 }
 
@@ -43,7 +44,7 @@ Result start(Client& client, const std::string& robot, int32_t kind, const std::
   g.kind(kind);
   r.job({g});
   r.motion_spec(goal);
-  return client.send_async(std::move(r), o).get();
+  return raw::send_async(client, std::move(r), o).get();
 }
 
 std::optional<nlohmann::json> object_in(const std::string& text) {
@@ -60,15 +61,14 @@ JsonJobOutcome run_job(Client& client, const std::function<Result()>& start_job,
   struct Seen {
     std::mutex mutex;
     std::condition_variable cv;
-    std::map<uint64_t, contimo_msgs::JobReply> latest;
+    std::map<uint64_t, JobInfo> latest;
     uint64_t received = 0;
   };
   auto seen = std::make_shared<Seen>();
-  client.on_feedback([seen](const contimo_msgs::Reply& r) {
-    if (r.job().empty()) return;
+  client.on_feedback([seen](const JobInfo& j) {
     {
       std::lock_guard<std::mutex> lock(seen->mutex);
-      seen->latest[r.job()[0].job_id()] = r.job()[0];
+      seen->latest[j.job_id] = j;
       ++seen->received;
     }
     seen->cv.notify_all();
@@ -84,13 +84,13 @@ JsonJobOutcome run_job(Client& client, const std::function<Result()>& start_job,
   out.message = started.message;
   const auto job = job_of(started);
   if (!started.ok() || !job) return out;
-  out.job_id = job->job_id();
-  out.state = job->state();
+  out.job_id = job->job_id;
+  out.state = job->state;
   bool cancel_sent = false;
   uint64_t reported = 0;
   auto last_poll = std::chrono::steady_clock::now();
-  while (out.state == contimo_msgs::JOB_QUEUED || out.state == contimo_msgs::JOB_RUNNING) {
-    std::optional<contimo_msgs::JobReply> fb;
+  while (wire::is_active(*out.state)) {
+    std::optional<JobInfo> fb;
     {
       std::unique_lock<std::mutex> lock(seen->mutex);
       seen->cv.wait_for(lock, std::chrono::milliseconds(20));
@@ -99,8 +99,8 @@ JsonJobOutcome run_job(Client& client, const std::function<Result()>& start_job,
       reported = seen->received;
     }
     if (fb) {
-      out.state = fb->state();
-      if (progress) progress(fb->progress(), fb->elapsed_s());
+      out.state = fb->state;
+      if (progress) progress(fb->progress, fb->elapsed_s);
     }
     if (cancel && cancel->load() && !cancel_sent) {
       cancel_sent = true;
@@ -120,14 +120,14 @@ JsonJobOutcome run_job(Client& client, const std::function<Result()>& start_job,
         out.message = p.message;
         return out;
       }
-      if (const auto j = job_of(p); j && j->state() != contimo_msgs::JOB_RUNNING) out.state = j->state();
+      if (const auto j = job_of(p); j && !wire::is_active(j->state)) out.state = j->state;
     }
   }
   const Result r = client.job_result(out.job_id, o);
   out.code = r.code;
   out.message = r.message;
-  if (const auto j = job_of(r)) out.state = j->state();
-  if (r.ok() && out.state == contimo_msgs::JOB_COMPLETED) {
+  if (const auto j = job_of(r)) out.state = j->state;
+  if (r.ok() && out.state == JobState::completed) {
     out.result = decode(r);
     if (!out.result) {
       out.code = Code::internal;
@@ -161,22 +161,27 @@ Result evaluate(Client& client, const std::string& robot, const wire::EvaluateIn
   r.op(contimo_msgs::OP_EVALUATE);
   r.robot(robot);
   r.motion_spec(*text);
-  return client.send_async(std::move(r), o).get();
+  return raw::send_async(client, std::move(r), o).get();
 }
 
+namespace {
+// A completed job of `kind` (JobInfo has no kind: the raw reply's job section does).
+bool completed_job_of_kind(const Result& r, int32_t kind) {
+  const contimo_msgs::Reply* reply = raw::reply_of(r);
+  if (!r.ok() || !reply || reply->job().empty()) return false;
+  return reply->job()[0].kind() == kind && reply->job()[0].state() == contimo_msgs::JOB_COMPLETED;
+}
+}  // namespace
+
 std::optional<nlohmann::json> calibration_of(const Result& r) {
-  const auto j = job_of(r);
-  if (!r.ok() || !j || j->kind() != contimo_msgs::JOB_CALIBRATE || j->state() != contimo_msgs::JOB_COMPLETED)
-    return std::nullopt;
+  if (!completed_job_of_kind(r, contimo_msgs::JOB_CALIBRATE)) return std::nullopt;
   auto out = object_in(r.description);
   if (!out || !out->contains("report") || !(*out)["report"].is_object()) return std::nullopt;
   return out;
 }
 
 std::optional<nlohmann::json> backlash_of(const Result& r) {
-  const auto j = job_of(r);
-  if (!r.ok() || !j || j->kind() != contimo_msgs::JOB_BACKLASH || j->state() != contimo_msgs::JOB_COMPLETED)
-    return std::nullopt;
+  if (!completed_job_of_kind(r, contimo_msgs::JOB_BACKLASH)) return std::nullopt;
   auto out = object_in(r.description);
   if (!out || !out->contains("cells")) return std::nullopt;
   return out;

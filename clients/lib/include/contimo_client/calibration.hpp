@@ -38,7 +38,7 @@ struct JsonJobOutcome {
   Code code = Code::internal;  //!< of the last call (start, cancel or result)
   std::string message;
   uint64_t job_id = 0;
-  int32_t state = -1;          //!< JOB_*; -1 when the job never started
+  std::optional<JobState> state;  //!< none when the job never started
   std::optional<nlohmann::json> result;  //!< when completed
 };
 JsonJobOutcome run_calibrate_job(Client& client, const std::string& robot, const wire::CalibrateGoal& goal,

@@ -3,7 +3,8 @@
 //! The IDL structs stay as they are (an older client's shorter sample must still deserialize in the daemon), so
 //! these travel as JSON text in Request.motion_spec (at most max_motion_spec_length bytes), the job kind in
 //! JobGoal.kind; the results come back as JSON text in Reply.description (calibration_report.hpp's keys).
-//! Parsing here validates every bound, so wire::validate (and the request fuzzer) covers it.
+//! Parsing here validates every bound, so wire::validate (and the request fuzzer) covers it. No IDL type here
+//! (the client library's public headers include it); the request checks are in calibration_validate.hpp.
 //!
 //!   calibrate  {"measurements": CSV text, "source": "m.csv", "function": 0 (auto) | 1..13, "orientation_weight": m/rad}
 //!   backlash   {"phi": rad, "resolution": m, "motor": {"steps_per_revolution": n, "min_detectable_steps": [a, b, c]}}
@@ -12,7 +13,6 @@
 #include <optional>
 #include <string>
 
-#include "contimo.h"
 #include "contimo/robot_description.hpp"
 
 namespace contimo::wire {
@@ -40,6 +40,8 @@ struct EvaluateInput {
 inline constexpr double min_backlash_resolution = 5e-4;
 inline constexpr double max_backlash_resolution = 0.1;
 inline constexpr std::size_t max_source_name_length = 255;
+//! A goal's JSON text at most [bytes]: Request.motion_spec's bound (wire::max_motion_spec_length).
+inline constexpr std::size_t max_goal_length = 64 * 1024;
 inline constexpr int max_motor_steps = 1 << 24;
 
 //! Parse and check; nullopt when valid (then `out`, if given, holds the goal), else the reason, prefixed
@@ -52,10 +54,5 @@ std::optional<std::string> parse_evaluate_input(const std::string& text, Evaluat
 std::string calibrate_goal_json(const CalibrateGoal& g);
 std::string backlash_goal_json(const BacklashGoal& g);
 std::string evaluate_input_json(const EvaluateInput& in);
-
-//! The checks of job_start's motion_spec for kinds that carry their goal there (calibrate, backlash).
-std::optional<std::string> validate_json_goal(const contimo_msgs::Request& r);
-//! The checks of an evaluate request (wire::validate calls it).
-std::optional<std::string> validate_evaluate(const contimo_msgs::Request& r);
 
 }  // namespace contimo::wire
