@@ -54,7 +54,7 @@ std::shared_ptr<JobManager::Job> JobManager::find(std::uint64_t id) {
   return it == jobs_.end() ? nullptr : it->second;
 }
 
-void JobManager::describe(const Job& job, contimo_msgs::JobReply& out, bool /*with_result: submit() adds it*/) const {
+void JobManager::describe(const Job& job, contimo_msgs::JobReply& out) const {  // the result: fill_result
   out.job_id(job.id);
   out.kind(job.kind);
   out.state(job.state);
@@ -89,7 +89,7 @@ void JobManager::submit(const Work& work, contimo_msgs::Reply& r) {
   contimo_msgs::JobReply jr;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    describe(*job, jr, request.op() == contimo_msgs::OP_JOB_RESULT);
+    describe(*job, jr);
     // A completed job's kind is never touched again by its thread (done, under this mutex): read it here.
     if (request.op() == contimo_msgs::OP_JOB_RESULT && job->state == contimo_msgs::JOB_COMPLETED)
       job->work->fill_result(jr, r);
@@ -132,7 +132,7 @@ void JobManager::start(const Work& work, contimo_msgs::Reply& r) {
   while (job->id == 0 || jobs_.count(job->id));
   jobs_.emplace(job->id, job);
   contimo_msgs::JobReply jr;
-  describe(*job, jr, false);
+  describe(*job, jr);
   job->thread = std::thread([this, job] { run(job); });
   lock.unlock();
   set(r, wire::Code::ok, "");

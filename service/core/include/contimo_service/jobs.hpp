@@ -64,7 +64,7 @@ class JobManager {
   struct Job;
   void start(const Work& work, contimo_msgs::Reply& reply);
   void run(const std::shared_ptr<Job>& job);
-  void describe(const Job& job, contimo_msgs::JobReply& out, bool with_result) const;
+  void describe(const Job& job, contimo_msgs::JobReply& out) const;
   std::shared_ptr<Job> find(std::uint64_t id);
 
   JobConfig config_;
