@@ -29,15 +29,10 @@ start=$(date +%s)
 # Packages (the project's and clang-14, libclang-rt-14-dev) and nothing else: setup.sh --fuzz only installs.
 "$here/setup.sh" --fuzz packages
 
-launcher=()
-if [ "${CONTIMO_CCACHE:-1}" != 0 ] && command -v ccache >/dev/null; then  # as deploy/setup.sh does
-  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
-fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   say "configuring $build (clang++-14, CONTIMO_FUZZ=ON)"
   # -O1 -g (assertions on): what the sanitizers advise, quick to compile; Eigen's and contimo's asserts stay live.
-  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCONTIMO_FUZZ=ON -DCONTIMO_BUILD_TESTS=OFF "${launcher[@]}" \
+  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCONTIMO_FUZZ=ON -DCONTIMO_BUILD_TESTS=OFF \
         -DCONTIMO_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" >/dev/null
 fi
 say "building the fuzz targets (2 jobs)"

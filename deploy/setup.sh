@@ -12,8 +12,8 @@
 #   deploy/setup.sh --no-service ...  leave out the DDS daemon and clients (solver, features and CLI only)
 #   deploy/setup.sh --fuzz packages   also install clang-14 and libFuzzer's runtime (deploy/fuzz.sh builds and runs)
 #   deploy/setup.sh packages          install the Debian packages only
-# Compiler output is cached with ccache (content-hashed, so a hit is the same object a compile would give);
-# CONTIMO_CCACHE=0 turns it off. The cache is shared by every clone and build folder of this user.
+# Compiler output of the builds configured here is cached with ccache (content-hashed, so a hit is the same
+# object a compile would give); CONTIMO_CCACHE=0 turns it off. The cache is shared by every clone of this user.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
