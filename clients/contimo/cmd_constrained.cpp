@@ -46,13 +46,14 @@ int run_constrained_ik(Backend& backend, const std::string& robot, const IkReque
     nlohmann::json active = nlohmann::json::array();
     for (const ActiveConstraint& a : c.active) active.push_back({{"name", a.name}, {"value", a.value}, {"bound", a.bound}});
     j["constrained"] = {{"policy", o.policy == "always" ? "always" : "fallback"}, {"distance_m", c.distance},
-                        {"max_violation", c.max_violation}, {"active", active}, {"used_ipopt", c.used_ipopt},
-                        {"ipopt_status", c.ipopt_status_name}, {"ipopt_iterations", c.ipopt_iterations}};
+                        {"max_violation", c.max_violation}, {"active", active}, {"used_ipopt", c.used_ipopt()},
+                        {"ipopt_status", c.ipopt ? c.ipopt->status_name : ""},
+                        {"ipopt_iterations", c.ipopt ? c.ipopt->iterations : 0}};
     std::cout << j.dump() << std::endl;
   } else {
     std::cout << solution_text(name, "ik (constrained)", c.solution, us);
     std::cout << "  constrained     distance " << c.distance << " m, largest violation " << c.max_violation
-              << ", " << (c.used_ipopt ? "Ipopt " + c.ipopt_status_name + " in " + std::to_string(c.ipopt_iterations) +
+              << ", " << (c.ipopt ? "Ipopt " + c.ipopt->status_name + " in " + std::to_string(c.ipopt->iterations) +
                                              " iterations"
                                        : std::string("Newton's answer (no Ipopt needed)"))
               << "\n";

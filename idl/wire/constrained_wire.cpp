@@ -69,9 +69,9 @@ void fill_reply(const ConstrainedIkResult& in, contimo_msgs::Reply& out) {
     am.bound(a.bound);
     m.active().push_back(am);
   }
-  m.used_ipopt(in.used_ipopt);
-  m.ipopt_status(in.ipopt_status_name);
-  m.ipopt_iterations(in.ipopt_iterations);
+  m.used_ipopt(in.used_ipopt());
+  m.ipopt_status(in.ipopt ? in.ipopt->status_name : "");
+  m.ipopt_iterations(in.ipopt ? in.ipopt->iterations : 0);
   out.constrained({m});
 }
 
@@ -83,9 +83,8 @@ ConstrainedIkResult to_constrained_result(const contimo_msgs::Reply& r) {
   out.distance = m.distance();
   out.max_violation = m.max_violation();
   for (const auto& a : m.active()) out.active.push_back({a.name(), a.value(), a.bound()});
-  out.used_ipopt = m.used_ipopt();
-  out.ipopt_status_name = m.ipopt_status();
-  out.ipopt_iterations = m.ipopt_iterations();
+  // The wire carries Ipopt's status by name only (the number is Ipopt's, of no use to a client).
+  if (m.used_ipopt()) out.ipopt = IpoptDetails{0, m.ipopt_status(), m.ipopt_iterations()};
   return out;
 }
 

@@ -73,7 +73,7 @@ void BM_ConstrainedIk(benchmark::State& state, const char* name, bool warm, bool
     const auto t0 = Clock::now();
     ConstrainedIkResult res = solver.solve(r);
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
-    iterations += res.ipopt_iterations;
+    iterations += res.ipopt ? res.ipopt->iterations : 0;
     not_nearest += res.solution.status != Status::nearest_feasible;
     previous = std::move(res.warm_start);
     i = (i + 1) % targets.size();

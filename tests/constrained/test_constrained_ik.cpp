@@ -74,8 +74,8 @@ TEST_P(ConstrainedIkTest, InteriorTargetsGiveNewtonsAnswer) {
     r.target = t;
     r.policy = ConstrainedPolicy::always;
     const ConstrainedIkResult c = solver.solve(r);
-    ASSERT_EQ(c.solution.status, Status::ok) << c.solution.message << " " << c.ipopt_status_name;
-    EXPECT_TRUE(c.used_ipopt);
+    ASSERT_EQ(c.solution.status, Status::ok) << c.solution.message << " " << (c.ipopt ? c.ipopt->status_name : "");
+    EXPECT_TRUE(c.used_ipopt());
     EXPECT_LT(c.distance, 1e-8);
     EXPECT_LT((c.solution.actuation - newton.actuation).norm(), 1e-7);
     EXPECT_LT((c.solution.pose - newton.pose).norm(), 1e-8);
@@ -104,8 +104,8 @@ TEST_P(ConstrainedIkTest, TargetsJustOutsideLandOnTheBoundary) {
     r.target = target;
     r.policy = ConstrainedPolicy::fallback;
     const ConstrainedIkResult c = solver.solve(r);
-    ASSERT_EQ(c.solution.status, Status::nearest_feasible) << c.solution.message << " " << c.ipopt_status_name;
-    EXPECT_TRUE(c.used_ipopt);
+    ASSERT_EQ(c.solution.status, Status::nearest_feasible) << c.solution.message << " " << (c.ipopt ? c.ipopt->status_name : "");
+    EXPECT_TRUE(c.used_ipopt());
     EXPECT_GT(c.distance, 0.0);
     EXPECT_LE(c.distance, eps + 1e-9) << "the ray's boundary point is a feasible pose at eps";
     EXPECT_FALSE(c.active.empty());
@@ -126,7 +126,7 @@ TEST_P(ConstrainedIkTest, FallbackKeepsNewtonsAnswerWhenItIsFeasible) {
   r.target = interior_targets(m).front();
   const ConstrainedIkResult c = ConstrainedIk(m).solve(r);
   EXPECT_EQ(c.solution.status, Status::ok);
-  EXPECT_FALSE(c.used_ipopt);
+  EXPECT_FALSE(c.used_ipopt());
   EXPECT_TRUE(c.warm_start.empty());
 }
 
@@ -146,7 +146,8 @@ TEST_P(ConstrainedIkTest, WarmStartFromThePreviousSolutionNeedsFewerIterations) 
   const ConstrainedIkResult warm = solver.solve(r);
   ASSERT_EQ(warm.solution.status, Status::nearest_feasible);
   EXPECT_NEAR(warm.distance, cold.distance, 1e-7);
-  EXPECT_LT(warm.ipopt_iterations, cold.ipopt_iterations);
+  ASSERT_TRUE(warm.ipopt && cold.ipopt);  // nearest_feasible answers come from Ipopt
+  EXPECT_LT(warm.ipopt->iterations, cold.ipopt->iterations);
 }
 
 TEST_P(ConstrainedIkTest, SameRequestSameAnswer) {
@@ -156,7 +157,8 @@ TEST_P(ConstrainedIkTest, SameRequestSameAnswer) {
   r.policy = ConstrainedPolicy::always;
   const ConstrainedIkResult a = ConstrainedIk(m).solve(r), b = ConstrainedIk(m).solve(r);
   EXPECT_EQ(a.solution.actuation, b.solution.actuation);
-  EXPECT_EQ(a.ipopt_iterations, b.ipopt_iterations);
+  ASSERT_TRUE(a.ipopt && b.ipopt);  // policy always
+  EXPECT_EQ(a.ipopt->iterations, b.ipopt->iterations);
 }
 
 TEST_P(ConstrainedIkTest, BadInputIsRejectedBeforeIpoptRuns) {
@@ -165,7 +167,7 @@ TEST_P(ConstrainedIkTest, BadInputIsRejectedBeforeIpoptRuns) {
   r.target = Vec3(std::nan(""), 0.0, 0.0);
   const ConstrainedIkResult c = ConstrainedIk(m).solve(r);
   EXPECT_EQ(c.solution.status, Status::invalid_request);
-  EXPECT_FALSE(c.used_ipopt);
+  EXPECT_FALSE(c.used_ipopt());
 }
 
 TEST_P(ConstrainedIkTest, MinimumSingularityMeasureIsKept) {

@@ -264,9 +264,7 @@ void write_replies(const RobotModel& cdr, const RobotModel& planar) {
   cr.solution = cdr.ik(IkRequest{Vec3(0.05, 0.0, -0.2), std::nullopt});
   cr.distance = 0.001;
   cr.active = {{"actuation_upper_1", 0.4, 0.4}, {"interference_12", 0.006, 0.006}};
-  cr.used_ipopt = true;
-  cr.ipopt_status_name = "Solve_Succeeded";
-  cr.ipopt_iterations = 12;
+  cr.ipopt = IpoptDetails{0, "Solve_Succeeded", 12};
   r = reply_for(contimo_msgs::OP_IK, 9);
   wire::fill_reply(cr, r);
   put("ik_constrained", r);

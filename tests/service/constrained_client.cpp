@@ -45,11 +45,11 @@ int main(int argc, char** argv) {
     const client::Result r = c.constrained_ik(robot, q, call);
     const ConstrainedIkResult want = ConstrainedIk(*reg.find(robot)).solve(q);
     const ConstrainedIkResult got = client::constrained_of(r);
-    if (got.used_ipopt) rtt.push_back(r.round_trip_us);
+    if (got.used_ipopt()) rtt.push_back(r.round_trip_us);
     const bool service_ok = static_cast<int>(r.code) < 100;
     const bool same = service_ok && got.solution.status == want.solution.status &&
                       (got.solution.pose - want.solution.pose).norm() < 1e-12 &&
-                      std::abs(got.distance - want.distance) < 1e-12 && got.used_ipopt == want.used_ipopt;
+                      std::abs(got.distance - want.distance) < 1e-12 && got.used_ipopt() == want.used_ipopt();
     if (!same) {
       ++wrong;
       std::fprintf(stderr, "constrained_client: request %d (%s): got %s '%s' distance %g, want %s distance %g\n", i,

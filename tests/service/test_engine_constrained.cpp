@@ -67,7 +67,7 @@ void expect_same(const ConstrainedIkResult& got, const ConstrainedIkResult& want
     EXPECT_NEAR(got.solution.actuation(k), want.solution.actuation(k), 1e-12);
   }
   EXPECT_NEAR(got.distance, want.distance, 1e-12);
-  EXPECT_EQ(got.used_ipopt, want.used_ipopt);
+  EXPECT_EQ(got.used_ipopt(), want.used_ipopt());
   ASSERT_EQ(got.active.size(), want.active.size());
   for (std::size_t i = 0; i < got.active.size(); ++i) EXPECT_EQ(got.active[i].name, want.active[i].name);
 }
@@ -100,7 +100,7 @@ TEST(EngineConstrained, FallbackOnAnInteriorTargetIsNewtonsAnswerWithoutIpopt) {
   ASSERT_TRUE(a);
   EXPECT_EQ(code(a->reply), Code::ok);
   const ConstrainedIkResult got = wire::to_constrained_result(a->reply);
-  EXPECT_FALSE(got.used_ipopt);
+  EXPECT_FALSE(got.used_ipopt());
   expect_same(got, reference("cdr", cdr_inside, ConstrainedPolicy::fallback));
 }
 

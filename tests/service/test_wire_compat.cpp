@@ -186,7 +186,7 @@ TEST(WireCompat, GoldenRequestBytesFromAnOlderClientAreAnsweredAsTodaysCallsAre)
 
   const ConstrainedIkResult con = wire::to_constrained_result(got["request_constrained_ik"]);
   EXPECT_EQ(con.solution.status, Status::nearest_feasible) << con.solution.message;
-  EXPECT_TRUE(con.used_ipopt);
+  EXPECT_TRUE(con.used_ipopt());
   EXPECT_GT(con.distance, 0.01);
 
   const contimo_msgs::Reply& start = got["request_job_start"];

@@ -95,8 +95,8 @@ void IpoptPool::spawn(Slot& s) {
   s.pid = pid;
   s.fd = sv[0];
   std::string body;
-  const int r = protocol::read_frame(s.fd, body, Clock::now() + config_.start_timeout);
-  if (r != 1 || !protocol::is_ready(body)) {
+  const protocol::Read r = protocol::read_frame(s.fd, body, Clock::now() + config_.start_timeout);
+  if (r != protocol::Read::frame || !protocol::is_ready(body)) {
     retire(s, true);
     throw std::runtime_error("ipopt pool: worker " + config_.worker_path + " did not become ready");
   }
@@ -200,9 +200,10 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
     }
   }
   std::string body;
-  int r = protocol::write_frame(s.fd, protocol::encode_request(robot, request, fault)) ? 1 : 0;
-  if (r == 1) r = protocol::read_frame(s.fd, body, deadline);
-  if (r == 1) {
+  using protocol::Read;
+  Read r = protocol::write_frame(s.fd, protocol::encode_request(robot, request, fault)) ? Read::frame : Read::closed;
+  if (r == Read::frame) r = protocol::read_frame(s.fd, body, deadline);
+  if (r == Read::frame) {
     try {
       reply.result = protocol::decode_result(body, reply.solve_time_us);
       reply.status = Status::ok;
@@ -212,14 +213,14 @@ PoolReply IpoptPool::solve(const std::string& robot, const ConstrainedIkRequest&
       reply.message = "constrained-IK worker " + std::to_string(s.pid) + " sent a malformed reply; replaced";
       replace(s, Fault::bad_reply, reply.message);
     }
-  } else if (r == -1) {
+  } else if (r == Read::timed_out) {
     reply.status = Status::deadline_exceeded;
     reply.message = "constrained-IK worker " + std::to_string(s.pid) + " did not answer before the deadline; replaced";
     replace(s, Fault::hang, reply.message);
   } else {
     reply.status = Status::internal;
     reply.message = "constrained-IK worker " + std::to_string(s.pid) + " failed during the request; replaced";
-    replace(s, r == -2 ? Fault::bad_reply : Fault::died, reply.message);
+    replace(s, r == Read::oversized ? Fault::bad_reply : Fault::died, reply.message);
   }
   reply.round_trip_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   release();

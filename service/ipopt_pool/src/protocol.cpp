@@ -97,10 +97,9 @@ std::string encode_result(const ConstrainedIkResult& r, double solve_time_us) {
             {"distance", r.distance},
             {"max_violation", r.max_violation},
             {"active", active},
-            {"used_ipopt", r.used_ipopt},
-            {"ipopt_status", r.ipopt_status},
-            {"ipopt_status_name", r.ipopt_status_name},
-            {"ipopt_iterations", r.ipopt_iterations},
+            {"ipopt", r.ipopt ? json{{"status", r.ipopt->status}, {"status_name", r.ipopt->status_name},
+                                     {"iterations", r.ipopt->iterations}}
+                              : json()},
             {"warm", r.warm_start.empty() ? json() : warm(r.warm_start)},
             {"solve_time_us", solve_time_us}};
   return j.dump();
@@ -132,10 +131,9 @@ ConstrainedIkResult decode_result(const std::string& body, double& solve_time_us
   r.max_violation = j.at("max_violation").get<double>();
   for (const json& a : j.at("active"))
     r.active.push_back({a.at("name").get<std::string>(), a.at("value").get<double>(), a.at("bound").get<double>()});
-  r.used_ipopt = j.at("used_ipopt").get<bool>();
-  r.ipopt_status = j.at("ipopt_status").get<int>();
-  r.ipopt_status_name = j.at("ipopt_status_name").get<std::string>();
-  r.ipopt_iterations = j.at("ipopt_iterations").get<int>();
+  if (const json& ip = j.at("ipopt"); !ip.is_null())
+    r.ipopt = IpoptDetails{ip.at("status").get<int>(), ip.at("status_name").get<std::string>(),
+                           ip.at("iterations").get<int>()};
   r.warm_start = warm(j.at("warm"));
   solve_time_us = j.at("solve_time_us").get<double>();
   return r;
@@ -163,39 +161,38 @@ bool write_frame(int fd, const std::string& body) {
 
 namespace {
 
-// Reads exactly n bytes; same return codes as read_frame.
-int read_exact(int fd, char* buf, std::size_t n, std::optional<std::chrono::steady_clock::time_point> deadline) {
+// Reads exactly n bytes (never oversized).
+Read read_exact(int fd, char* buf, std::size_t n, std::optional<std::chrono::steady_clock::time_point> deadline) {
   std::size_t got = 0;
   while (got < n) {
     int timeout = -1;
     if (deadline) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - std::chrono::steady_clock::now());
-      if (left.count() <= 0) return -1;
+      if (left.count() <= 0) return Read::timed_out;
       timeout = static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30));
     }
     pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, timeout);
     if (r < 0 && errno == EINTR) continue;
-    if (r < 0) return 0;
+    if (r < 0) return Read::closed;
     if (r == 0) continue;  // re-check the deadline
     const ssize_t k = ::read(fd, buf + got, n - got);
     if (k < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-    if (k <= 0) return 0;
+    if (k <= 0) return Read::closed;
     got += static_cast<std::size_t>(k);
   }
-  return 1;
+  return Read::frame;
 }
 
 }  // namespace
 
-int read_frame(int fd, std::string& body, std::optional<std::chrono::steady_clock::time_point> deadline) {
+Read read_frame(int fd, std::string& body, std::optional<std::chrono::steady_clock::time_point> deadline) {
   unsigned char len[4];
-  int r = read_exact(fd, reinterpret_cast<char*>(len), 4, deadline);
-  if (r != 1) return r;
+  if (Read r = read_exact(fd, reinterpret_cast<char*>(len), 4, deadline); r != Read::frame) return r;
   const std::size_t n = len[0] | (len[1] << 8) | (len[2] << 16) | (static_cast<std::size_t>(len[3]) << 24);
-  if (n > kMaxFrame) return -2;
+  if (n > kMaxFrame) return Read::oversized;
   body.assign(n, '\0');
-  return n ? read_exact(fd, body.data(), n, deadline) : 1;
+  return n ? read_exact(fd, body.data(), n, deadline) : Read::frame;
 }
 
 }  // namespace contimo::pool::protocol

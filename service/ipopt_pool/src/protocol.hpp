@@ -25,8 +25,14 @@ bool is_ready(const std::string& body);
 
 //! Blocking frame I/O on a file descriptor. write_frame: false on error (never raises SIGPIPE on sockets).
 bool write_frame(int fd, const std::string& body);
-//! Reads one frame before `deadline` (nullopt: wait forever). Returns 1 ok, 0 end of stream or error,
-//! -1 deadline passed, -2 oversized frame.
-int read_frame(int fd, std::string& body, std::optional<std::chrono::steady_clock::time_point> deadline);
+//! How reading a frame ended.
+enum class Read {
+  frame,      //!< `body` holds the frame
+  closed,     //!< end of stream or a read error: the worker died or closed its pipe
+  timed_out,  //!< the deadline passed first
+  oversized,  //!< the length prefix is over kMaxFrame: the peer is broken
+};
+//! Reads one frame before `deadline` (nullopt: wait forever).
+Read read_frame(int fd, std::string& body, std::optional<std::chrono::steady_clock::time_point> deadline);
 
 }  // namespace contimo::pool::protocol

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   std::map<std::string, std::unique_ptr<ConstrainedIk>> solvers;
   if (!pool::protocol::write_frame(out, pool::protocol::encode_ready())) return 4;
   std::string body;
-  while (pool::protocol::read_frame(in, body, std::nullopt) == 1) {
+  while (pool::protocol::read_frame(in, body, std::nullopt) == pool::protocol::Read::frame) {
     std::string robot, fault;
     ConstrainedIkResult result;
     const auto t0 = std::chrono::steady_clock::now();

@@ -133,10 +133,7 @@ ConstrainedIkResult ConstrainedIk::solve(const ConstrainedIkRequest& r) const {
   constrained::IpoptSettings settings;
   settings.max_iterations = o.max_iterations;
   const constrained::IpoptOutcome ip = constrained::run_ipopt(*problem, settings, r.warm_start.empty() ? nullptr : &r.warm_start);
-  out.used_ipopt = true;
-  out.ipopt_status = ip.status;
-  out.ipopt_status_name = ip.status_name;
-  out.ipopt_iterations = ip.iterations;
+  out.ipopt = IpoptDetails{ip.status, ip.status_name, ip.iterations};
   if (ip.x.size() != problem->n() || !ip.x.allFinite()) {
     sol.status = Status::not_converged;
     sol.message = "Ipopt returned no point (" + ip.status_name + ")";

@@ -4,6 +4,7 @@
 //! Ipopt 3.11 with MUMPS is not thread-safe: ConstrainedIk::solve serialises on a process-wide lock, and
 //! parallel solves belong in separate processes (service/ipopt_pool).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,13 @@ struct ActiveConstraint {
   double bound = 0.0;  //!< the bound it sits at
 };
 
+//! What Ipopt reported when it ran: backend details, for logs and diagnostics; decisions read the common result.
+struct IpoptDetails {
+  int status = 0;            //!< Ipopt's ApplicationReturnStatus
+  std::string status_name;   //!< its name ("Solve_Succeeded", ...)
+  int iterations = 0;
+};
+
 struct ConstrainedIkResult {
   //! Pose, actuation, bending, Jacobians of the answer. status: ok (target met within tolerance),
   //! nearest_feasible (the nearest pose satisfying every constraint), not_converged or invalid_request.
@@ -55,10 +63,9 @@ struct ConstrainedIkResult {
   double distance = 0.0;         //!< remaining distance to the target [m] (planar: phi weighted by r_p)
   double max_violation = 0.0;    //!< largest constraint violation at the answer [m or rad]
   std::vector<ActiveConstraint> active;
-  bool used_ipopt = false;       //!< false when Newton's answer already satisfied everything (fallback)
-  int ipopt_status = 0;          //!< Ipopt's ApplicationReturnStatus (logs only)
-  std::string ipopt_status_name;
-  int ipopt_iterations = 0;
+  //! Set when Ipopt ran; empty when Newton's answer already satisfied everything (fallback).
+  std::optional<IpoptDetails> ipopt;
+  bool used_ipopt() const { return ipopt.has_value(); }
   WarmStart warm_start;          //!< send back with the next request (empty when Ipopt did not run)
 };
 
