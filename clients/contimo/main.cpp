@@ -38,9 +38,16 @@ struct Options {
 
 void print(const Options& o, const std::string& command, const cli::Timed& r, cli::Backend& backend) {
   if (o.json) {
-    // The backlash estimate (eq. 10) needs the robot file's motors: known in this process only.
+    // The backlash estimate (eq. 10) needs the robot file's motors: through the daemon they come with `describe`
+    // (one more round trip, only for --json), so both ways print the same object.
     std::optional<Vec3> backlash;
-    if (o.local) backlash = backlash_error(backend.describe(o.robot), r.solution);
+    if (r.solution.status == Status::ok) {
+      try {
+        backlash = backlash_error(backend.describe(o.robot), r.solution);
+      } catch (const std::exception& e) {  // the answer stands; only the estimate is missing
+        std::cerr << "contimo: no backlash estimate: " << e.what() << '\n';
+      }
+    }
     std::cout << cli::solution_json(o.robot, command, r.solution, r.solve_time_us, backlash) << std::endl;
   }
   else

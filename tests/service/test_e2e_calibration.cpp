@@ -164,6 +164,35 @@ TEST(CalibrationE2E, BacklashJobAndEvaluateAnswerAsTheLocalRun) {
   EXPECT_EQ(run_command(cli(domain) + evaluate).out, run_command(cli(domain) + "--local " + evaluate).out);
 }
 
+TEST(CalibrationE2E, IkJsonCarriesTheBacklashEstimateThroughTheDaemonAsLocally) {
+  const int domain = test_domain();
+  Scratch s("backlash_ik");
+  const fs::path robots = s.dir / "robots";
+  fs::create_directories(robots);
+  // The shipped file has comments: parsed as the robot loader does.
+  json motor = json::parse(read_file(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / "planar.json"), nullptr, true, true);
+  motor["name"] = "planar_motor";
+  motor["actuation"]["motor"] = {{"steps_per_revolution", 2048}, {"min_detectable_steps", {6, 8, 10}}};
+  std::ofstream(robots / "planar_motor.json") << motor.dump(2);
+  fs::copy_file(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / "cdr.json", robots / "cdr.json");
+  Process daemon(test_support::contimod_args(domain, "error", {"--ipopt-workers", "0", "--robot-dir", robots.string()}));
+  ASSERT_TRUE(test_support::service_answers(domain, Ms(10000)));
+  const std::string ik = "ik --robot planar_motor --pose 0.02,-0.01,0.05 --json";
+  const auto remote = run_command(cli(domain) + ik);
+  const auto local = run_command(cli(domain) + "--local --robot-dir " + robots.string() + " " + ik);
+  ASSERT_EQ(remote.status, 0) << remote.out;
+  ASSERT_EQ(local.status, 0) << local.out;
+  const json r = parse(remote.out), l = parse(local.out);
+  ASSERT_TRUE(r.contains("backlash_error")) << remote.out;
+  EXPECT_GT(r["backlash_error"].get<double>(), 0.0);
+  EXPECT_EQ(r["backlash_error"], l["backlash_error"]);
+  EXPECT_EQ(r["backlash_error_pose"], l["backlash_error_pose"]);
+  // A robot without motors: no estimate, either way.
+  const auto cdr = run_command(cli(domain) + "ik --robot cdr --position 0.075,0,-0.175 --json");
+  ASSERT_EQ(cdr.status, 0) << cdr.out;
+  EXPECT_FALSE(parse(cdr.out).contains("backlash_error")) << cdr.out;
+}
+
 TEST(CalibrationE2E, AMalformedCsvIsRefusedWithFileLineColumnAndNothingWritten) {
   const int domain = test_domain();
   Scratch s("malformed");
