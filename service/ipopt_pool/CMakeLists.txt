@@ -12,8 +12,8 @@ add_library(contimo::ipopt_pool ALIAS contimo_ipopt_pool)
 target_include_directories(contimo_ipopt_pool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 # The pool itself never links Ipopt: only the worker does.
-target_link_libraries(contimo_ipopt_pool PUBLIC contimo::solver Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
-target_include_directories(contimo_ipopt_pool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../../solver/constrained/include)
+target_link_libraries(contimo_ipopt_pool PUBLIC contimo::constrained_types Threads::Threads
+                                         PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(contimo_ipopt_pool PRIVATE CONTIMO_IPOPT_WORKER_BUILD_PATH="$<TARGET_FILE:contimo-ipopt-worker>")
 set_target_properties(contimo_ipopt_pool PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(contimo_ipopt_pool contimo-ipopt-worker)

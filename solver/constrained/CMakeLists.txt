@@ -12,6 +12,13 @@ contimo_target_options(contimo_workspace)
 find_package(Threads REQUIRED)
 target_link_libraries(contimo_workspace PRIVATE Threads::Threads)
 
+# The constrained IK's request and result types (header only, no Ipopt): for the daemon's Ipopt pool, which
+# passes them to its worker processes and never solves in its own.
+add_library(contimo_constrained_types INTERFACE)
+add_library(contimo::constrained_types ALIAS contimo_constrained_types)
+target_include_directories(contimo_constrained_types INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(contimo_constrained_types INTERFACE contimo::solver)
+
 add_library(contimo_constrained src/constrained_ik.cpp src/cdr_nlp.cpp src/planar_nlp.cpp src/ipopt_runner.cpp
                                src/ipopt_process.cpp)  # linked only by programs that call configure_ipopt_process()
 add_library(contimo::constrained ALIAS contimo_constrained)

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "contimo/backlash.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

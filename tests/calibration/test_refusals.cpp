@@ -9,7 +9,7 @@
 #include "contimo/calibration.hpp"
 #include "contimo/calibration_sample.hpp"
 #include "planar_fit.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

@@ -4,7 +4,7 @@ add_executable(contimo_kinetostatic_tests
   test_kinetostatic_report.cpp
   test_loaded_plan.cpp
 )
-target_link_libraries(contimo_kinetostatic_tests PRIVATE contimo_kinetostatic_internal GTest::gmock GTest::gtest_main)
+target_link_libraries(contimo_kinetostatic_tests PRIVATE contimo_kinetostatic_internal contimo_test_robots GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_kinetostatic_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_kinetostatic_tests)
 gtest_discover_tests(contimo_kinetostatic_tests PROPERTIES LABELS "kinetostatic" DISCOVERY_TIMEOUT 30)

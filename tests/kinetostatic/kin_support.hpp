@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "../solver/test_support.hpp"
+#include "contimo_test/robots.hpp"
 #include "contimo/kinetostatic.hpp"
 
 namespace contimo::test {

@@ -5,7 +5,7 @@ add_executable(contimo_solver_tests
   test_planar.cpp
   test_golden_kinematics.cpp
 )
-target_link_libraries(contimo_solver_tests PRIVATE contimo_solver_internal nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
+target_link_libraries(contimo_solver_tests PRIVATE contimo_solver_internal contimo_test_robots nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_solver_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_solver_tests)
 gtest_discover_tests(contimo_solver_tests PROPERTIES LABELS "solver" DISCOVERY_TIMEOUT 30)

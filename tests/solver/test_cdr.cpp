@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 
 #include "cdr_model.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "contimo/robot_model.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

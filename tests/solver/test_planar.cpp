@@ -4,7 +4,7 @@
 
 #include "actuator_map.hpp"
 #include "planar_model.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

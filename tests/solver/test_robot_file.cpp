@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contimo/robot_registry.hpp"
-#include "test_support.hpp"
+#include "contimo_test/robots.hpp"
 
 namespace contimo {
 namespace {

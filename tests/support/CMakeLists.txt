@@ -1,5 +1,10 @@
 # Shared test support: the allocation counter (a replaced global operator new, so an OBJECT library linked
-# only where allocations are counted) and the benchmark main with same-run ratio reporting.
+# only where allocations are counted), the benchmark main with same-run ratio reporting, and the shipped robots
+# with seeded sampling for the solver and calibration tests (header only).
+add_library(contimo_test_robots INTERFACE)
+target_include_directories(contimo_test_robots INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(contimo_test_robots INTERFACE contimo::solver GTest::gmock)
+
 add_library(contimo_test_allocations OBJECT allocations.cpp)
 target_include_directories(contimo_test_allocations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 contimo_target_options(contimo_test_allocations)

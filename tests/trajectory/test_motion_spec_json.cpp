@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "../solver/test_support.hpp"
+#include "contimo_test/robots.hpp"
 #include "contimo/trajectory.hpp"
 
 namespace contimo {

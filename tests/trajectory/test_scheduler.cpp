@@ -3,7 +3,7 @@
 
 #include <atomic>
 
-#include "../solver/test_support.hpp"
+#include "contimo_test/robots.hpp"
 #include "scheduler.hpp"
 
 namespace contimo {

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "../solver/test_support.hpp"
+#include "contimo_test/robots.hpp"
 #include "contimo/trajectory.hpp"
 
 namespace contimo {

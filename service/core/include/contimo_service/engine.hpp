@@ -3,6 +3,7 @@
 //! hand to the operation's handler (handler.hpp), reply. The engine knows no operation: it routes by
 //! handler_for() through a table. The DDS layer feeds it requests and gives it a ReplySink; tests give it a fake.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>

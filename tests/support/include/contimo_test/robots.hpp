@@ -1,5 +1,5 @@
 #pragma once
-// Shared helpers for the solver tests: shipped robots, seeded sampling, property-test counts.
+// Shared helpers for the solver and calibration tests: shipped robots, seeded sampling, property-test counts.
 
 #include <cstdlib>
 #include <memory>
