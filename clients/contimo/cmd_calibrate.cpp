@@ -13,6 +13,7 @@
 #include "contimo/calibration.hpp"
 #include "contimo/calibration_report.hpp"
 #include "contimo/calibration_sample.hpp"
+#include "local_solvers.hpp"
 #include "stop_signal.hpp"
 #include "text_util.hpp"
 
@@ -100,7 +101,7 @@ void print_text(const std::string& robot, const json& r, const std::string& out)
 json calibrate_here(const RobotDescription& nominal, const Measurements& data, const CalibrationOptions& options) {
   std::atomic<bool>& stop = stop_requested();
   const auto t0 = std::chrono::steady_clock::now();
-  const CalibrationResult r = calibrate(nominal, data, options, [&](double f) {
+  const CalibrationResult r = local_calibrate(nominal, data, options, [&](double f) {
     progress_line(f, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return !stop.load();
   });

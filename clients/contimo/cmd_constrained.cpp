@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contimo/constrained_ik.hpp"
+#include "local_solvers.hpp"
 #include "format.hpp"
 
 namespace contimo::cli {
@@ -32,10 +33,11 @@ int run_constrained_ik(Backend& backend, const std::string& robot, const IkReque
   double us = 0.0;
   std::string name;
   if (local) {
-    const std::unique_ptr<RobotModel> model = make_model(backend.describe(robot));
-    name = model->name();
+    const RobotDescription d = backend.describe(robot);
+    name = d.name;
+    load_local_solvers();
     const auto t0 = std::chrono::steady_clock::now();
-    c = ConstrainedIk(*model).solve(r);
+    c = local_constrained_ik(d, r);
     us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   } else {
     name = backend.describe(robot).name;  // as --local prints it (and an unknown robot fails the same way)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "backend.hpp"
+#include "fast_exit.hpp"
 #include "cmd_calibration.hpp"
 #include "cmd_plan.hpp"
 #include "cmd_constrained.hpp"
@@ -81,7 +82,7 @@ int run_demo(cli::Backend& backend) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"contimo: kinematics of parallel continuum robots (SI units: m, rad).\n"
                "Robots: 'cdr' (Continuum Delta Robot) and 'planar' (3-FbRR), or your own robot file."};
   app.require_subcommand(1);
@@ -254,3 +255,6 @@ int main(int argc, char** argv) {
     return 3;
   }
 }
+
+// run() has destroyed every DDS entity of this process when it returns.
+int main(int argc, char** argv) { contimo::cli::fast_exit(run(argc, argv)); }

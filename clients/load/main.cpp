@@ -14,6 +14,7 @@
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/wire.hpp"  // the operations (--mix) by their wire names
+#include "one_shot.hpp"
 
 namespace {
 
@@ -138,7 +139,37 @@ int main(int argc, char** argv) {
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
   app.add_flag("!--no-warm-start", o.warm_start, "Ask the daemon not to seed from the last solution");
   app.add_flag("--json", o.json, "One JSON object instead of a table");
+  load::OneShotOptions shot;
+  shot.command = {"ik", "--robot", "cdr", "--position", "0.075,0,-0.175"};
+  auto* one_shot = app.add_subcommand(
+      "one-shot", "Time whole `contimo` processes asking once (spawn to exit), sequentially and several at once,\n"
+                  "against the same command with --local in the same run");
+  one_shot->add_option("--runs", shot.runs, "Sequential runs (each also runs the --local baseline)")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  one_shot->add_option("--rounds", shot.rounds, "Rounds of --parallel processes started at once")
+      ->capture_default_str()->check(CLI::Range(0, 10000));
+  one_shot->add_option("--parallel", shot.parallel, "Processes per round")->capture_default_str()->check(CLI::Range(1, 64));
+  one_shot->add_option("--run-timeout-ms", shot.timeout_ms, "A process still running then is killed (a failure)")
+      ->capture_default_str()->check(CLI::Range(1, 600000));
+  one_shot->add_option("--cli", shot.cli, "The contimo program (default: the one beside contimo-load)");
+  // Everything after this subcommand's own options is contimo's command line (after --domain N).
+  one_shot->prefix_command();
+  one_shot->footer("After the options: contimo's arguments, e.g. `one-shot --runs 100 ping`\n"
+                   "(default: ik --robot cdr --position 0.075,0,-0.175)");
   CLI11_PARSE(app, argc, argv);
+  if (one_shot->parsed()) {
+    shot.domain = o.domain;
+    shot.duration_s = o.duration_s;
+    shot.json = o.json;
+    if (shot.cli.empty()) shot.cli = load::default_cli();
+    if (!one_shot->remaining().empty()) shot.command = one_shot->remaining();
+    try {
+      return load::run_one_shot(shot);
+    } catch (const std::exception& e) {
+      std::cerr << "contimo-load: " << e.what() << "\n";
+      return 2;
+    }
+  }
 
   std::vector<Op> ops;
   Inputs inputs;

@@ -12,11 +12,13 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <spdlog/spdlog.h>
 #include <stdexcept>
+#include <thread>
 #include <unistd.h>
 
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/participant.hpp"
 #include "contimo_wire/qos.hpp"
+#include "announcer.hpp"
 #include "reply_router.hpp"
 
 namespace contimo::service {
@@ -35,8 +37,25 @@ class DiscoveryListener final : public fdds::DomainParticipantListener {
 
   std::atomic<Engine*> engine{nullptr};
 
+  std::atomic<Announcer*> announcer{nullptr};
+
+  //! The pause before answering a new participant (see on_participant_discovery). It holds only this discovery
+  //! thread: requests arrive on another.
+  static constexpr std::chrono::milliseconds answer_delay{3};
+
   void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == Info::DISCOVERED_PARTICIPANT) {
+      // Fast DDS calls this before it answers the newcomer (PDPListener: the listener, then assignRemoteEndpoints,
+      // which sends our announcement and discovery data to it). A newcomer sends its first announcement before
+      // it listens (Fast DDS 2.9.1, RTPSParticipantImpl::enable), so an answer within microseconds is dropped
+      // and the newcomer waits for our periodic announcement (up to 1 s) and then 70 ms more for the discovery
+      // data it lost (its readers' initial acknack). Answering a few milliseconds later, when it listens, took
+      // that from 9 of 20 one-shot `contimo ping` runs to none (announcer.hpp: the fallback for a slower one).
+      std::this_thread::sleep_for(answer_delay);
+      if (Announcer* a = announcer.load()) a->participant_discovered();
+      return;
+    }
     if (info.status != Info::REMOVED_PARTICIPANT && info.status != Info::DROPPED_PARTICIPANT) return;
     // Left, or its lease expired (killed, frozen, unplugged): its routes and running jobs go with it.
     const auto prefix = info.info.m_guid.guidPrefix;
@@ -65,6 +84,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   fdds::DataReader* request_reader = nullptr;
   DiscoveryListener discovery;
   std::unique_ptr<ReplyRouter> router;
+  std::unique_ptr<Announcer> announcer;
   fdds::DataWriter* status_writer = nullptr;
   std::unique_ptr<Engine> engine;
   std::string profile;
@@ -93,6 +113,8 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     router = std::make_unique<ReplyRouter>(*participant, *publisher, dds.reply_type, config.max_clients,
                                            config.routes_per_participant);
     discovery.router.store(router.get());
+    announcer = std::make_unique<Announcer>(*participant);
+    discovery.announcer.store(announcer.get());
     discovery.engine.store(engine.get());
     status_writer =
         check_created(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
@@ -131,6 +153,8 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
       if (status_writer) publisher->delete_datawriter(status_writer);
       discovery.router.store(nullptr);
       if (router) router->stop();
+      discovery.announcer.store(nullptr);
+      if (announcer) announcer->stop();
       participant->delete_subscriber(subscriber);
       participant->delete_publisher(publisher);
       participant->delete_topic(status_topic);

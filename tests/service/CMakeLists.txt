@@ -259,3 +259,21 @@ if(CONTIMO_TSAN)
   add_custom_target(contimo_tsan_suite DEPENDS test_service_engine test_service_fair_queue test_service_e2e
                     contimod contimo-ipopt-worker contimo_check_client)
 endif()
+
+# The daemon's second announcement to a newcomer (service/daemon/announcer.hpp), watched by a bare participant.
+add_executable(test_service_announcer test_announcer.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_announcer PRIVATE contimo::client contimo::wire GTest::gtest_main)
+target_include_directories(test_service_announcer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_service_announcer PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>")
+add_dependencies(test_service_announcer contimod)
+contimo_target_options(test_service_announcer)
+gtest_discover_tests(test_service_announcer DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# One-shot clients (issue: speed where users still wait): whole `contimo` processes asking once, sequentially and
+# six at once (contimo-load one-shot), none may fail; contimo must not load the Ipopt/Ceres libraries.
+add_test(NAME service.OneShotClients
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_shot.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo>
+                 $<TARGET_FILE:contimo-load>)
+set_tests_properties(service.OneShotClients PROPERTIES LABELS service TIMEOUT 180 RUN_SERIAL TRUE
+                     ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
