@@ -15,12 +15,11 @@ using kin::Mode;
 using kin::RodState;
 using kin::Vec15;
 using kin::Vec18;
-using D4 = Dual<4>;
 constexpr double kPi = 3.14159265358979323846;
 
 struct NoSample {
   template <class S>
-  void operator()(const S&) const {}
+  void operator()(int, const S&) const {}
 };
 
 std::string vec_str(const Vec3& v) {
@@ -64,60 +63,98 @@ kin::Loads KinetostaticSolver::loads(const Load& load, double fraction) const {
   return l;
 }
 
-template <class T, class Sample>
-RodState<T> KinetostaticSolver::shoot(int i, const T& n0x, const T& n0y, const T& m0, const T& delta, const Vec3& g,
-                                      T& phi_tube, Sample&& sample) const {
-  (void)i;
-  T s, c;
-  kin::sincos(delta, s, c);
+template <int NL, class T, class Sample>
+void KinetostaticSolver::shoot(const std::array<T, NL>& n0x, const std::array<T, NL>& n0y, const std::array<T, NL>& m0,
+                               const std::array<T, NL>& delta, const Vec3& g, std::array<RodState<T>, NL>& tip,
+                               std::array<T, NL>& phi_tube, Sample&& sample) const {
   // Gravity in the bending plane (e, Z); its component normal to the plane is carried by the slider (README).
-  const T gx = g.x() * c + g.y() * s;
-  return kin::shoot(rod_, n0x, n0y, m0, gx, g.z(), phi_tube, sample);
+  std::array<T, NL> gx;
+  for (int i = 0; i < NL; ++i) {
+    T s, c;
+    kin::sincos(delta[i], s, c);
+    gx[i] = g.x() * c + g.y() * s;
+  }
+  kin::shoot<NL>(rod_, n0x, n0y, m0, gx, g.z(), tip, phi_tube, sample);
 }
 
-bool KinetostaticSolver::evaluate(const Vec18& X, const kin::Loads& loads, Vec15& R, kin::Mat15x18* J) const {
+template <int N>
+void KinetostaticSolver::evaluate_with_jacobian(const Vec18& X, const kin::Loads& loads, Vec15& R,
+                                                kin::Mat15x18& J) const {
+  // N = 4 directions: (n0x, n0y, m0, delta) of each translator; N = 3 when gravity is vertical, since delta then
+  // enters only algebraically (through e) and its dual direction would stay zero.
+  using D = Dual<N>;
   const double inv_l = 1.0 / p_.joint_length, inv_f = 1.0 / force_scale_;
   const Vec3 P = X.segment<3>(15);
   Vec3 balance = loads.force;
-  if (J) J->setZero();
+  J.setZero();
+  std::array<D, 3> n0x, n0y, m0, delta, phi_tube;
+  for (int i = 0; i < 3; ++i) {
+    n0x[i] = D::variable(X(4 * i), 0);
+    n0y[i] = D::variable(X(4 * i + 1), 1);
+    m0[i] = D::variable(X(4 * i + 2), 2);
+    delta[i] = N > 3 ? D::variable(X(4 * i + 3), N - 1) : D(X(4 * i + 3));
+  }
+  std::array<RodState<D>, 3> tip;
+  shoot<3>(n0x, n0y, m0, delta, loads.gravity, tip, phi_tube, NoSample{});
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const double delta = X(4 * i + 3);
-    const Vec3 e(std::cos(delta), std::sin(delta), 0.0), de(-std::sin(delta), std::cos(delta), 0.0);
+    const RodState<D>& t = tip[ui];
+    const double d = X(4 * i + 3);
+    const Vec3 e(std::cos(d), std::sin(d), 0.0), de(-std::sin(d), std::cos(d), 0.0);
     const Vec3 base = X(12 + i) * u_[ui], target = P + attach_[ui];
-    if (J) {
-      D4 phi_tube;
-      const RodState<D4> t = shoot(i, D4::variable(X(4 * i), 0), D4::variable(X(4 * i + 1), 1),
-                                   D4::variable(X(4 * i + 2), 2), D4::variable(delta, 3), loads.gravity, phi_tube,
-                                   NoSample{});
-      R(4 * i) = t.phi.v;
-      R.segment<3>(4 * i + 1) = (base + t.x.v * e + Vec3(0.0, 0.0, t.y.v) - target) * inv_l;
-      balance -= t.nx.v * e + Vec3(0.0, 0.0, t.ny.v);
-      for (int k = 0; k < 4; ++k) {
-        const auto uk = static_cast<std::size_t>(k);
-        (*J)(4 * i, 4 * i + k) = t.phi.d[uk];
-        Vec3 dtip = t.x.d[uk] * e + Vec3(0.0, 0.0, t.y.d[uk]);
-        Vec3 dn = t.nx.d[uk] * e + Vec3(0.0, 0.0, t.ny.d[uk]);
-        if (k == 3) {
-          dtip += t.x.v * de;
-          dn += t.nx.v * de;
-        }
-        J->block<3, 1>(4 * i + 1, 4 * i + k) = dtip * inv_l;
-        J->block<3, 1>(12, 4 * i + k) = -dn * inv_f;
+    R(4 * i) = t.phi.v;
+    R.segment<3>(4 * i + 1) = (base + t.x.v * e + Vec3(0.0, 0.0, t.y.v) - target) * inv_l;
+    balance -= t.nx.v * e + Vec3(0.0, 0.0, t.ny.v);
+    for (int k = 0; k < 4; ++k) {
+      const bool has = k < N;
+      const auto uk = static_cast<std::size_t>(has ? k : 0);
+      J(4 * i, 4 * i + k) = has ? t.phi.d[uk] : 0.0;
+      Vec3 dtip = has ? Vec3(t.x.d[uk] * e + Vec3(0.0, 0.0, t.y.d[uk])) : Vec3::Zero();
+      Vec3 dn = has ? Vec3(t.nx.d[uk] * e + Vec3(0.0, 0.0, t.ny.d[uk])) : Vec3::Zero();
+      if (k == 3) {
+        dtip += t.x.v * de;
+        dn += t.nx.v * de;
       }
-      J->block<3, 1>(4 * i + 1, 12 + i) = u_[ui] * inv_l;
-      J->block<3, 3>(4 * i + 1, 15) = -inv_l * Mat3::Identity();
-    } else {
-      double phi_tube = 0.0;
-      const RodState<double> t = shoot(i, X(4 * i), X(4 * i + 1), X(4 * i + 2), delta, loads.gravity, phi_tube,
-                                       NoSample{});
-      R(4 * i) = t.phi;
-      R.segment<3>(4 * i + 1) = (base + t.x * e + Vec3(0.0, 0.0, t.y) - target) * inv_l;
-      balance -= t.nx * e + Vec3(0.0, 0.0, t.ny);
+      J.block<3, 1>(4 * i + 1, 4 * i + k) = dtip * inv_l;
+      J.block<3, 1>(12, 4 * i + k) = -dn * inv_f;
     }
+    J.block<3, 1>(4 * i + 1, 12 + i) = u_[ui] * inv_l;
+    J.block<3, 3>(4 * i + 1, 15) = -inv_l * Mat3::Identity();
   }
   R.segment<3>(12) = balance * inv_f;
-  return R.allFinite() && (!J || J->allFinite());
+}
+
+bool KinetostaticSolver::evaluate(const Vec18& X, const kin::Loads& loads, Vec15& R, kin::Mat15x18* J) const {
+  if (J) {
+    if (loads.gravity.x() == 0.0 && loads.gravity.y() == 0.0)
+      evaluate_with_jacobian<3>(X, loads, R, *J);
+    else
+      evaluate_with_jacobian<4>(X, loads, R, *J);
+    return R.allFinite() && J->allFinite();
+  }
+  const double inv_l = 1.0 / p_.joint_length, inv_f = 1.0 / force_scale_;
+  const Vec3 P = X.segment<3>(15);
+  Vec3 balance = loads.force;
+  std::array<double, 3> n0x, n0y, m0, delta, phi_tube;
+  for (int i = 0; i < 3; ++i) {
+    n0x[i] = X(4 * i);
+    n0y[i] = X(4 * i + 1);
+    m0[i] = X(4 * i + 2);
+    delta[i] = X(4 * i + 3);
+  }
+  std::array<RodState<double>, 3> tip;
+  shoot<3>(n0x, n0y, m0, delta, loads.gravity, tip, phi_tube, NoSample{});
+  for (int i = 0; i < 3; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const RodState<double>& t = tip[ui];
+    const Vec3 e(std::cos(delta[ui]), std::sin(delta[ui]), 0.0);
+    const Vec3 base = X(12 + i) * u_[ui], target = P + attach_[ui];
+    R(4 * i) = t.phi;
+    R.segment<3>(4 * i + 1) = (base + t.x * e + Vec3(0.0, 0.0, t.y) - target) * inv_l;
+    balance -= t.nx * e + Vec3(0.0, 0.0, t.ny);
+  }
+  R.segment<3>(12) = balance * inv_f;
+  return R.allFinite();
 }
 
 namespace {
@@ -178,13 +215,24 @@ bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Load
     const Vec3 rel = cc.pose + attach_[ui] - cc.actuation(i) * u_[ui];
     const double xt = rel.dot(e), yt = rel.z();
     auto eval = [&](const Eigen::Vector3d& z, Eigen::Vector3d& r, Eigen::Matrix3d* J) {
-      D4 phi_tube;
-      const RodState<D4> t = shoot(i, D4::variable(z(0), 0), D4::variable(z(1), 1), D4::variable(z(2), 2), D4(delta),
-                                   loads.gravity, phi_tube, NoSample{});
+      if (!J) {
+        std::array<RodState<double>, 1> t;
+        std::array<double, 1> phi_tube;
+        shoot<1>(std::array<double, 1>{z(0)}, std::array<double, 1>{z(1)}, std::array<double, 1>{z(2)},
+                 std::array<double, 1>{delta}, loads.gravity, t, phi_tube, NoSample{});
+        r << t[0].phi, (t[0].x - xt) / L, (t[0].y - yt) / L;
+        return r.allFinite();
+      }
+      using D3 = Dual<3>;  // the plane is fixed here: three directions
+      std::array<RodState<D3>, 1> tip;
+      std::array<D3, 1> phi_tube;
+      shoot<1>(std::array<D3, 1>{D3::variable(z(0), 0)}, std::array<D3, 1>{D3::variable(z(1), 1)},
+               std::array<D3, 1>{D3::variable(z(2), 2)}, std::array<D3, 1>{D3(delta)}, loads.gravity, tip, phi_tube,
+               NoSample{});
+      const RodState<D3>& t = tip[0];
       r << t.phi.v, (t.x.v - xt) / L, (t.y.v - yt) / L;
-      if (J)
-        for (std::size_t k = 0; k < 3; ++k) J->col(static_cast<Eigen::Index>(k)) << t.phi.d[k], t.x.d[k] / L, t.y.d[k] / L;
-      return r.allFinite() && (!J || J->allFinite());
+      for (std::size_t k = 0; k < 3; ++k) J->col(static_cast<Eigen::Index>(k)) << t.phi.d[k], t.x.d[k] / L, t.y.d[k] / L;
+      return r.allFinite() && J->allFinite();
     };
     const Eigen::Vector3d cap(0.5 * force_scale_, 0.5 * force_scale_, 0.5 * stiffness_ / L);
     kin::levenberg_marquardt<3>(w, eval, cap, options_.max_iterations, options_.tolerance, 1e-3);
@@ -294,19 +342,31 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, boo
   evaluate(X, full, R, &J);
   Vec3 moment = load.moment;
   Vec3 balance = full.force;
+  for (TranslatorResult& tr : out.translators) {
+    tr.shape.clear();
+    if (sample_shapes) tr.shape.reserve(static_cast<std::size_t>(2 * (rod_.steps + 1)));
+  }
+  std::array<double, 3> n0x, n0y, m0, delta, phi_tubes;
+  for (int i = 0; i < 3; ++i) {
+    n0x[i] = X(4 * i);
+    n0y[i] = X(4 * i + 1);
+    m0[i] = X(4 * i + 2);
+    delta[i] = X(4 * i + 3);
+  }
+  auto sample = [&](int i, const RodState<double>& s) {
+    if (!sample_shapes) return;
+    const auto ui = static_cast<std::size_t>(i);
+    const Vec3 e(std::cos(delta[ui]), std::sin(delta[ui]), 0.0);
+    out.translators[ui].shape.push_back(X(12 + i) * u_[ui] + s.x * e + Vec3(0.0, 0.0, s.y));
+  };
+  std::array<RodState<double>, 3> tips;
+  shoot<3>(n0x, n0y, m0, delta, full.gravity, tips, phi_tubes, sample);
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     TranslatorResult& tr = out.translators[ui];
-    const double delta = X(4 * i + 3);
-    const Vec3 e(std::cos(delta), std::sin(delta), 0.0), normal = e.cross(Vec3::UnitZ());
-    const Vec3 base = X(12 + i) * u_[ui];
-    tr.shape.clear();
-    if (sample_shapes) tr.shape.reserve(static_cast<std::size_t>(2 * (rod_.steps + 1)));
-    auto sample = [&](const RodState<double>& s) {
-      if (sample_shapes) tr.shape.push_back(base + s.x * e + Vec3(0.0, 0.0, s.y));
-    };
-    double phi_tube = 0.0;
-    const RodState<double> t = shoot(i, X(4 * i), X(4 * i + 1), X(4 * i + 2), delta, full.gravity, phi_tube, sample);
+    const Vec3 e(std::cos(delta[ui]), std::sin(delta[ui]), 0.0), normal = e.cross(Vec3::UnitZ());
+    const RodState<double>& t = tips[ui];
+    const double phi_tube = phi_tubes[ui];
     // A 2-D moment m in the (e, Z) plane is the 3-D vector m (e x Z).
     tr.tip_force = -(t.nx * e + Vec3(0.0, 0.0, t.ny));
     tr.tip_moment = -t.m * normal;
@@ -316,7 +376,7 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, boo
     tr.dj_bending = phi_tube - t.phi;
     // Report a bending angle >= 0 with its plane, as constant curvature does.
     out.bending_angle(i) = std::abs(phi_tube);
-    out.bending_plane(i) = wrap(phi_tube < 0.0 ? delta + kPi : delta);
+    out.bending_plane(i) = wrap(phi_tube < 0.0 ? delta[ui] + kPi : delta[ui]);
     if (phi_tube < 0.0) {
       tr.pj_bending = -tr.pj_bending;
       tr.dj_bending = -tr.dj_bending;

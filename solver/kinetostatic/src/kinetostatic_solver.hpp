@@ -43,9 +43,13 @@ class KinetostaticSolver {
   kin::Loads loads(const Load& load, double fraction) const;
 
  private:
-  template <class T, class Sample>
-  kin::RodState<T> shoot(int i, const T& n0x, const T& n0y, const T& m0, const T& delta, const Vec3& g, T& phi_tube,
-                         Sample&& sample) const;
+  //! NL translators (all three, or one for the cold seed) shot together; delta: their plane azimuths.
+  template <int NL, class T, class Sample>
+  void shoot(const std::array<T, NL>& n0x, const std::array<T, NL>& n0y, const std::array<T, NL>& m0,
+             const std::array<T, NL>& delta, const Vec3& g, std::array<kin::RodState<T>, NL>& tip,
+             std::array<T, NL>& phi_tube, Sample&& sample) const;
+  template <int N>
+  void evaluate_with_jacobian(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18& J) const;
   bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, kin::Vec18& X, std::string& why) const;
   kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu) const;
   void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, bool sample_shapes, KinetostaticResult& out) const;
