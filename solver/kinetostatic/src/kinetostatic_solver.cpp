@@ -182,7 +182,7 @@ kin::LmOutcome KinetostaticSolver::run(Mode mode, Vec18& X, const kin::Loads& lo
   return o;
 }
 
-bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Loads& loads, Vec18& X,
+bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Loads& loads, bool refine, Vec18& X,
                                    std::string& why) const {
   // Geometry from constant curvature: q, P, bending angles and planes.
   Solution cc = mode == Mode::ik ? cc_->ik(IkRequest{given, std::nullopt})
@@ -211,7 +211,10 @@ bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Load
     n += Eigen::Vector2d(carried.dot(e), carried.z());
     const double m0 = pb.x() * n.y() - pb.y() * n.x();
     Eigen::Vector3d w(n.x(), n.y(), m0);
-    // Stage 1: this translator alone, tip held at the cc tip, tangent vertical (3 x 3, plane fixed).
+    // Refinement (when asked): this translator alone, tip held at the cc tip, tangent vertical (3 x 3, plane
+    // fixed). It costs more than the whole solve it prepares (tens of iterations: the cc tip is not an
+    // equilibrium of one rod, so it converges slowly or stalls) and saved 0.2 of ~10 iterations over the
+    // evaluation targets, so solve() uses it only when the plain seed fails.
     const Vec3 rel = cc.pose + attach_[ui] - cc.actuation(i) * u_[ui];
     const double xt = rel.dot(e), yt = rel.z();
     auto eval = [&](const Eigen::Vector3d& z, Eigen::Vector3d& r, Eigen::Matrix3d* J) {
@@ -235,7 +238,7 @@ bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Load
       return r.allFinite() && J->allFinite();
     };
     const Eigen::Vector3d cap(0.5 * force_scale_, 0.5 * force_scale_, 0.5 * stiffness_ / L);
-    kin::levenberg_marquardt<3>(w, eval, cap, options_.max_iterations, options_.tolerance, 1e-3);
+    if (refine) kin::levenberg_marquardt<3>(w, eval, cap, options_.max_iterations, options_.tolerance, 1e-3);
     X.segment<4>(4 * i) << w(0), w(1), w(2), delta;
   }
   return true;
@@ -259,18 +262,23 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
   std::string why;
   if (!done) {
     const kin::Loads none = loads(load, 0.0);
-    if (!cold_seed(mode, given, none, X, why)) {
-      out.status = Status::unreachable;
-      out.message = "no kinetostatic seed for " + vec_str(given) + ": " + why;
-      return out;
-    }
-    X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
-    // Cold: first the unloaded problem, whose equilibrium lies next to the cc seed; then the load, all at once,
-    // or in increments (halved on failure) when that does not converge, each warm-started from the last.
+    // Cold: first the unloaded problem, whose equilibrium lies next to the cc seed (the plain one, then the
+    // refined one if that fails); then the load, all at once, or in increments (halved on failure) when that does
+    // not converge, each warm-started from the last.
     const bool loaded = full.gravity.squaredNorm() + full.force.squaredNorm() > 0.0;
-    const Vec18 seed = X;
-    o = run(mode, X, none, 1e-3);
-    out.iterations += o.iterations;
+    Vec18 seed;
+    for (const bool refine : {false, true}) {
+      if (!cold_seed(mode, given, none, refine, X, why)) {
+        out.status = Status::unreachable;
+        out.message = "no kinetostatic seed for " + vec_str(given) + ": " + why;
+        return out;
+      }
+      X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
+      seed = X;
+      o = run(mode, X, none, 1e-3);
+      out.iterations += o.iterations;
+      if (o.converged) break;
+    }
     double fraction = 0.0, step = 1.0;
     while (loaded && o.converged && fraction < 1.0 && out.load_steps < options_.max_load_steps) {
       const double next = std::min(1.0, fraction + step);
@@ -290,7 +298,7 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
     if (!done && loaded) {
       // Last resort: the full load straight from the loaded cc seed.
       X = seed;
-      cold_seed(mode, given, full, X, why);
+      cold_seed(mode, given, full, true, X, why);
       X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
       o = run(mode, X, full, 1e-3);
       out.iterations += o.iterations;

@@ -50,7 +50,9 @@ class KinetostaticSolver {
              std::array<T, NL>& phi_tube, Sample&& sample) const;
   template <int N>
   void evaluate_with_jacobian(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18& J) const;
-  bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, kin::Vec18& X, std::string& why) const;
+  //! The constant-curvature seed; `refine`: each translator's wrench refined alone against the cc tip.
+  bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, bool refine, kin::Vec18& X,
+                 std::string& why) const;
   kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu) const;
   void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, bool sample_shapes, KinetostaticResult& out) const;
 
