@@ -12,7 +12,7 @@ gtest_discover_tests(contimo_kinetostatic_tests PROPERTIES LABELS "kinetostatic"
 if(CONTIMO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(contimo_kinetostatic_bench bench_kinetostatic.cpp)
-  target_link_libraries(contimo_kinetostatic_bench PRIVATE contimo::kinetostatic contimo_test_allocations contimo_bench_main)
+  target_link_libraries(contimo_kinetostatic_bench PRIVATE contimo_kinetostatic_internal contimo_test_allocations contimo_bench_main)
   target_compile_definitions(contimo_kinetostatic_bench PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
   contimo_target_options(contimo_kinetostatic_bench)
   add_test(NAME kinetostatic.bench_smoke COMMAND contimo_kinetostatic_bench --benchmark_min_time=0.01)

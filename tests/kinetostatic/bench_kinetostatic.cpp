@@ -11,6 +11,7 @@
 #include "contimo_test/allocations.hpp"
 #include "contimo_test/bench_main.hpp"
 #include "contimo/kinetostatic.hpp"
+#include "kinetostatic_solver.hpp"
 
 
 namespace {
@@ -96,6 +97,26 @@ void BM_KinFk(benchmark::State& state, bool warm) {
   report(state, before, its);
 }
 
+// One residual evaluation of the shooting problem (the three translators integrated once), in plain doubles and
+// with the exact Jacobian (dual numbers): what every LM iteration costs.
+void BM_KinEvaluate(benchmark::State& state, bool jacobian) {
+  const Case& c = cases();
+  const KinetostaticSolver solver(model().description(), KinetostaticOptions{});
+  const kin::Loads loads = solver.loads(payload(), 1.0);
+  kin::Vec15 R;
+  kin::Mat15x18 J;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    kin::Vec18 X;
+    X << c.state[i].rods, c.state[i].actuation, c.state[i].position;
+    benchmark::DoNotOptimize(solver.evaluate(X, loads, R, jacobian ? &J : nullptr));
+    benchmark::DoNotOptimize(R);
+    i = (i + 1) % c.pose.size();
+  }
+}
+
+BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/plain, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/jacobian, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/warm, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);

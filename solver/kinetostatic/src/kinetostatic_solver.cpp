@@ -162,20 +162,26 @@ namespace {
 inline int free_index(Mode mode, int k) { return k < 12 ? k : (mode == Mode::ik ? k : k + 3); }
 }  // namespace
 
-kin::LmOutcome KinetostaticSolver::run(Mode mode, Vec18& X, const kin::Loads& loads, double mu) const {
+kin::LmOutcome KinetostaticSolver::run(Mode mode, Vec18& X, const kin::Loads& loads, double mu,
+                                      kin::Linearisation& last) const {
   Vec15 x, cap;
   for (int k = 0; k < 15; ++k) x(k) = X(free_index(mode, k));
   // Per-step caps: half of K_b/L^2 in force, of K_b/L in moment, 0.3 rad of plane, 3 cm of travel.
   for (int i = 0; i < 3; ++i) cap.segment<4>(4 * i) << 0.5 * force_scale_, 0.5 * force_scale_, 0.5 * stiffness_ / p_.joint_length, 0.3;
   cap.segment<3>(12).setConstant(0.03);
   Vec18 Xw = X;
-  kin::Mat15x18 J18;
+  // The last evaluation with the Jacobian: when it is at the final X, finish() reuses it instead of repeating it.
+  last.valid = false;
+  last.gravity = loads.gravity;
+  last.force = loads.force;
   auto eval = [&](const Vec15& z, Vec15& r, kin::Mat15* J) {
     for (int k = 0; k < 15; ++k) Xw(free_index(mode, k)) = z(k);
-    if (!evaluate(Xw, loads, r, J ? &J18 : nullptr)) return false;
-    if (J)
-      for (int k = 0; k < 15; ++k) J->col(k) = J18.col(free_index(mode, k));
-    return true;
+    if (!J) return evaluate(Xw, loads, r, nullptr);
+    last.valid = evaluate(Xw, loads, last.R, &last.J);
+    last.X = Xw;
+    r = last.R;
+    for (int k = 0; k < 15; ++k) J->col(k) = last.J.col(free_index(mode, k));
+    return last.valid;
   };
   const kin::LmOutcome o = kin::levenberg_marquardt<15>(x, eval, cap, options_.max_iterations, options_.tolerance, mu);
   for (int k = 0; k < 15; ++k) X(free_index(mode, k)) = x(k);
@@ -250,11 +256,12 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
   Vec18 X;
   const kin::Loads full = loads(load, 1.0);
   kin::LmOutcome o;
+  kin::Linearisation last;
   bool done = false;
   if (warm) {
     X << warm->rods, warm->actuation, warm->position;
     X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
-    o = run(mode, X, full, 1e-6);
+    o = run(mode, X, full, 1e-6, last);
     out.iterations += o.iterations;
     done = o.converged;
     if (done) out.seed_source = SeedSource::request;
@@ -275,7 +282,7 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
       }
       X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
       seed = X;
-      o = run(mode, X, none, 1e-3);
+      o = run(mode, X, none, 1e-3, last);
       out.iterations += o.iterations;
       if (o.converged) break;
     }
@@ -283,7 +290,7 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
     while (loaded && o.converged && fraction < 1.0 && out.load_steps < options_.max_load_steps) {
       const double next = std::min(1.0, fraction + step);
       Vec18 trial = X;
-      const kin::LmOutcome t = run(mode, trial, loads(load, next), 1e-6);
+      const kin::LmOutcome t = run(mode, trial, loads(load, next), 1e-6, last);
       out.iterations += t.iterations;
       ++out.load_steps;
       if (t.converged) {
@@ -300,12 +307,12 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
       X = seed;
       cold_seed(mode, given, full, true, X, why);
       X.segment<3>(mode == Mode::ik ? 15 : 12) = given;
-      o = run(mode, X, full, 1e-3);
+      o = run(mode, X, full, 1e-3, last);
       out.iterations += o.iterations;
       done = o.converged;
     }
   }
-  finish(mode, X, load, sample_shapes, out);
+  finish(mode, X, load, last, sample_shapes, out);
   if (!done) {
     out.status = Status::not_converged;
     std::ostringstream s;
@@ -336,8 +343,8 @@ KinetostaticResult KinetostaticSolver::solve(Mode mode, const Vec3& given, const
   return out;
 }
 
-void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, bool sample_shapes,
-                                KinetostaticResult& out) const {
+void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, const kin::Linearisation& last,
+                                bool sample_shapes, KinetostaticResult& out) const {
   (void)mode;
   const kin::Loads full = loads(load, 1.0);
   out.state.rods = X.head<12>();
@@ -345,9 +352,16 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, boo
   out.state.position = X.segment<3>(15);
   out.actuation = out.state.actuation;
   out.pose = out.state.position;
+  // The residual and Jacobian at X: the solver's last exact linearisation when it was taken there (the same
+  // numbers, bit for bit), else evaluated here.
   Vec15 R;
   kin::Mat15x18 J;
-  evaluate(X, full, R, &J);
+  if (last.valid && last.X == X && last.gravity == full.gravity && last.force == full.force) {
+    R = last.R;
+    J = last.J;
+  } else {
+    evaluate(X, full, R, &J);
+  }
   Vec3 moment = load.moment;
   Vec3 balance = full.force;
   for (TranslatorResult& tr : out.translators) {

@@ -26,6 +26,15 @@ struct Loads {
   Vec3 force = Vec3::Zero();    // external force plus the platform's weight [N]
 };
 
+//! Residual R and Jacobian J (15 x 18) at X under the given loads, as evaluate() gives them.
+struct Linearisation {
+  bool valid = false;
+  Vec18 X = Vec18::Zero();
+  Vec3 gravity = Vec3::Zero(), force = Vec3::Zero();
+  Vec15 R = Vec15::Zero();
+  Mat15x18 J = Mat15x18::Zero();
+};
+
 }  // namespace contimo::kin
 
 namespace contimo {
@@ -53,8 +62,10 @@ class KinetostaticSolver {
   //! The constant-curvature seed; `refine`: each translator's wrench refined alone against the cc tip.
   bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, bool refine, kin::Vec18& X,
                  std::string& why) const;
-  kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu) const;
-  void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, bool sample_shapes, KinetostaticResult& out) const;
+  //! LM from X on the mode's 15 unknowns; `last`: the last evaluation with the Jacobian.
+  kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu, kin::Linearisation& last) const;
+  void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, const kin::Linearisation& last, bool sample_shapes,
+              KinetostaticResult& out) const;
 
   const CdrParams p_;
   KinetostaticOptions options_;
