@@ -151,20 +151,31 @@ TEST(KinetostaticPhysics, WeightlessShapesApproachConstantCurvatureAsJointsShort
   EXPECT_LT(last, 1.0 * test::kDeg);
 }
 
-// Classical RK4: halving the step divides the error by about 16.
-TEST(KinetostaticPhysics, IntegratorIsFourthOrder) {
+// Errors of the platform position at config 1 under 1 kg against classical RK4 with 640 steps per joint (converged
+// to ~1e-13 m). RK4: halving the step divides the error by about 16; Butcher's RK6: by about 64. The default (RK6,
+// 6 steps) must be at least as accurate as the former default, RK4 with 20 steps (6.8e-8 m).
+TEST(KinetostaticPhysics, IntegratorOrders) {
   const Vec3 q(0.19, 0.49, 0.49);
-  auto pose = [&](int steps) {
+  auto pose = [&](Integrator method, int steps) {
     KinetostaticOptions o;
+    o.integrator = method;
     o.steps_per_joint = steps;
     return fk_at(KinetostaticModel(test::cdr_description(), o), q, test::kilogram()).pose;
   };
-  const Vec3 ref = pose(640);
-  const double e10 = (pose(10) - ref).norm(), e20 = (pose(20) - ref).norm(), e40 = (pose(40) - ref).norm();
+  const Vec3 ref = pose(Integrator::rk4, 640);
+  auto error = [&](Integrator method, int steps) { return (pose(method, steps) - ref).norm(); };
+  const double e10 = error(Integrator::rk4, 10), e20 = error(Integrator::rk4, 20), e40 = error(Integrator::rk4, 40);
   EXPECT_NEAR(e10 / e20, 16.0, 3.0);
   EXPECT_NEAR(e20 / e40, 16.0, 3.0);
-  EXPECT_LT(e20, 1e-6);  // the default 20 steps: well under a micrometre
-  std::printf("RK4 position error at config 1 under 1 kg: 10 steps %.3g m, 20 steps %.3g m, 40 steps %.3g m\n", e10, e20, e40);
+  EXPECT_LT(e20, 1e-6);  // the former default, 20 steps: well under a micrometre
+  const double s5 = error(Integrator::rk6, 5), s10 = error(Integrator::rk6, 10), s20 = error(Integrator::rk6, 20);
+  EXPECT_NEAR(s5 / s10, 64.0, 12.0);
+  EXPECT_NEAR(s10 / s20, 64.0, 12.0);
+  const KinetostaticOptions defaults;
+  const double e_default = error(defaults.integrator, defaults.steps_per_joint);
+  EXPECT_LT(e_default, e20);
+  std::printf("position error at config 1 under 1 kg: RK4 10/20/40 steps %.3g/%.3g/%.3g m, RK6 5/10/20 steps "
+              "%.3g/%.3g/%.3g m, default %.3g m\n", e10, e20, e40, s5, s10, s20, e_default);
 }
 
 }  // namespace

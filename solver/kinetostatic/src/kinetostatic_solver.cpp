@@ -41,7 +41,8 @@ KinetostaticSolver::KinetostaticSolver(const RobotDescription& d, const Kinetost
     : p_(d.cdr()), options_(o), cc_(make_model(d)) {
   const CdrMaterial& m = p_.material;
   stiffness_ = m.backbones * m.youngs_modulus * kPi * std::pow(m.backbone_diameter, 4) / 64.0;
-  rod_ = {p_.joint_length, p_.tube_length, 1.0 / stiffness_, m.rod_linear_density, m.tube_mass, o.steps_per_joint};
+  rod_ = {p_.joint_length, p_.tube_length, 1.0 / stiffness_, m.rod_linear_density, m.tube_mass, o.steps_per_joint,
+          o.integrator};
   force_scale_ = stiffness_ / (p_.joint_length * p_.joint_length);
   gravity_magnitude_ = m.gravity.norm();
   gravity_direction_ = gravity_magnitude_ > 0.0 ? Vec3(m.gravity / gravity_magnitude_) : Vec3(0.0, 0.0, -1.0);

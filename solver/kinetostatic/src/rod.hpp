@@ -1,11 +1,13 @@
 #pragma once
 // One translator as a planar Kirchhoff rod: PJ rod, rigid tube, DJ rod (solver/MODELS.md §3), integrated from the
-// slider with classical RK4. Plane coordinates: x along the bending direction e, y up; tangent (sin phi, -cos phi).
+// slider with an explicit Runge-Kutta method (Butcher's RK6 by default, classical RK4 on request). Plane
+// coordinates: x along the bending direction e, y up; tangent (sin phi, -cos phi).
 // Templated on the scalar so the same code gives values (double) and exact sensitivities (Dual).
 
 #include <array>
 #include <cmath>
 
+#include "contimo/kinetostatic.hpp"
 #include "dual.hpp"
 
 namespace contimo::kin {
@@ -16,7 +18,8 @@ struct RodParams {
   double inv_stiffness = 0.0;  // 1 / K_b [1/(N m^2)]
   double rod_density = 0.0;    // [kg/m]
   double tube_mass = 0.0;      // [kg]
-  int steps = 20;              // RK4 steps per joint
+  int steps = 6;               // integration steps per joint
+  Integrator method = Integrator::rk6;
 };
 
 //! n: internal force of the distal part on the proximal part; m: bending moment (counter-clockwise in (x, y)).
@@ -25,19 +28,54 @@ struct RodState {
   T x, y, phi, nx, ny, m;
 };
 
+//! Classical Runge-Kutta, order 4 (4 stages).
+struct Rk4 {
+  static constexpr int stages = 4;
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double a[4][4] = {{0, 0, 0, 0}, {0.5, 0, 0, 0}, {0, 0.5, 0, 0}, {0, 0, 1.0, 0}};
+  static constexpr double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+};
+
+//! Butcher's explicit Runge-Kutta method of order 6 with 7 stages (J. C. Butcher, "On Runge-Kutta processes of
+//! high order", J. Austral. Math. Soc. 4, 1964). Its order is checked by the test KinetostaticPhysics.
+//! IntegratorOrders (error ratio ~64 per halving of the step).
+struct Butcher6 {
+  static constexpr int stages = 7;
+  static constexpr double c[7] = {0.0, 1.0 / 3, 2.0 / 3, 1.0 / 3, 0.5, 0.5, 1.0};
+  static constexpr double a[7][7] = {{0, 0, 0, 0, 0, 0, 0},
+                                     {1.0 / 3, 0, 0, 0, 0, 0, 0},
+                                     {0, 2.0 / 3, 0, 0, 0, 0, 0},
+                                     {1.0 / 12, 1.0 / 3, -1.0 / 12, 0, 0, 0, 0},
+                                     {-1.0 / 16, 9.0 / 8, -3.0 / 16, -3.0 / 8, 0, 0, 0},
+                                     {0, 9.0 / 8, -3.0 / 8, -3.0 / 4, 0.5, 0, 0},
+                                     {9.0 / 44, -9.0 / 11, 63.0 / 44, 18.0 / 11, 0, -16.0 / 11, 0}};
+  static constexpr double b[7] = {11.0 / 120, 0, 27.0 / 40, 27.0 / 40, -4.0 / 15, -4.0 / 15, 11.0 / 120};
+};
+
 namespace detail {
 
-//! sin and cos of a small angle d by their Taylor series (|d| <= 0.25: the first omitted terms are below
-//! 1e-17); libm beyond. Cheaper than libm's sincos, which dominated the integration's cost.
+//! sin and cos of a small angle d by their Taylor series (|d| <= 0.7: the first omitted terms are below
+//! 1e-17); libm beyond. Cheaper than libm's sincos, which dominated the integration's cost. The polynomials in
+//! q = d^2 are evaluated in Estrin's scheme (pairs, then pairs of pairs) rather than Horner's: the integration
+//! waits for each stage's sine, and Estrin's dependency chain is about half as long.
 inline void small_sincos(double d, double& s, double& c) {
-  if (!(std::abs(d) <= 0.25)) {
+  if (!(std::abs(d) <= 0.7)) {
     s = std::sin(d);
     c = std::cos(d);
     return;
   }
-  const double d2 = d * d;
-  s = d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800))))));
-  c = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 / 479001600)))));
+  // 1/k! for k = 2 .. 16, with the series' alternating signs.
+  constexpr double f2 = -1.0 / 2, f3 = -1.0 / 6, f4 = 1.0 / 24, f5 = 1.0 / 120, f6 = -1.0 / 720, f7 = -1.0 / 5040,
+                   f8 = 1.0 / 40320, f9 = 1.0 / 362880, f10 = -1.0 / 3628800, f11 = -1.0 / 39916800,
+                   f12 = 1.0 / 479001600, f13 = 1.0 / 6227020800.0, f14 = -1.0 / 87178291200.0,
+                   f15 = -1.0 / 1307674368000.0, f16 = 1.0 / 20922789888000.0;
+  const double q = d * d, q2 = q * q, q4 = q2 * q2, q8 = q4 * q4;
+  // sin d = d (1 + f3 q + f5 q^2 + ... + f15 q^7)
+  const double sa = (1.0 + f3 * q) + q2 * (f5 + f7 * q), sb = (f9 + f11 * q) + q2 * (f13 + f15 * q);
+  s = d * (sa + q4 * sb);
+  // cos d = 1 + f2 q + f4 q^2 + ... + f16 q^8
+  const double ca = (1.0 + f2 * q) + q2 * (f4 + f6 * q), cb = (f8 + f10 * q) + q2 * (f12 + f14 * q);
+  c = (ca + q4 * cb) + q8 * f16;
 }
 
 //! The angle (s0, c0) turned by d: sin and cos of a + d from those of a, without evaluating sin(a + d).
@@ -72,59 +110,80 @@ inline void rhs(const T& s, const T& c, const T& nx, const T& ny, const T& m, do
 }
 
 // One joint of length L for NL translators at once, each from state r[i] with distributed force (fx[i], fy) per
-// unit length; `sample(i, state)` sees every node. (s0[i], c0[i]): sin and cos of r[i].phi's value, in and out.
-// Each stage angle is the step's start angle plus a small increment, so its sin and cos come from turning
-// (s0, c0) (`turn`), not from libm: the same numbers to about an ulp at a fraction of the cost. Positions are the
-// quadrature of the stage tangents, as in RK4 on x' = sin phi. The translators are independent; they advance
-// stage by stage together because one translator's stages form a chain of dependent operations (latency-bound),
-// and interleaving three such chains lets the processor overlap them.
-template <int NL, class T, class Sample>
+// unit length, by the explicit Runge-Kutta method M (a Butcher tableau, below); `sample(i, state)` sees every
+// node. (s0[i], c0[i]): sin and cos of r[i].phi's value, in and out.
+// - Each stage angle is the step's start angle plus an increment, so its sin and cos come from turning (s0, c0)
+//   (`turn`), not from libm: the same numbers to about an ulp at a fraction of the cost.
+// - n is linear in s (constant f), so its stage values are exact: n(s + t) = n(s) - t f; positions are the
+//   quadrature of the stage tangents (x' = sin phi, y' = -cos phi depend on phi only).
+// - The translators are independent; they advance stage by stage together because one translator's stages form a
+//   chain of dependent operations (latency-bound), and interleaving three such chains lets the processor overlap
+//   them.
+template <class M, int NL, class T, class Sample>
 inline void integrate_joints(std::array<RodState<T>, NL>& r, std::array<double, NL>& s0, std::array<double, NL>& c0,
                              const RodParams& p, const std::array<T, NL>& fx, double fy, Sample&& sample) {
-  const double h = p.joint_length / p.steps, h2 = 0.5 * h, h6 = h / 6.0, ik = p.inv_stiffness;
+  constexpr int S = M::stages;
+  const double h = p.joint_length / p.steps, ik = p.inv_stiffness;
   for (int i = 0; i < NL; ++i) sample(i, r[i]);
-  std::array<T, NL> s1, c1, s2, c2, s3, c3, s4, c4, p1, m1, p2, m2, p3, m3, p4, m4, a;
+  // Stage values per stage and translator: sin, cos, phi' and m'.
+  std::array<std::array<T, NL>, S> sn, cs, dp, dm;
   double sv, cv;
   for (int k = 0; k < p.steps; ++k) {
-    for (int i = 0; i < NL; ++i) {
-      with_derivatives(r[i].phi, s0[i], c0[i], s1[i], c1[i]);
-      rhs(s1[i], c1[i], r[i].nx, r[i].ny, r[i].m, ik, p1[i], m1[i]);
-    }
-    // n is linear in s (constant f), so its stage values are exact: n(s + t) = n(s) - t f.
-    for (int i = 0; i < NL; ++i) {
-      a[i] = h2 * p1[i];
-      turn(s0[i], c0[i], value(a[i]), sv, cv);
-      with_derivatives(r[i].phi + a[i], sv, cv, s2[i], c2[i]);
-      rhs(s2[i], c2[i], r[i].nx - h2 * fx[i], r[i].ny - h2 * fy, r[i].m + h2 * m1[i], ik, p2[i], m2[i]);
-    }
-    for (int i = 0; i < NL; ++i) {
-      a[i] = h2 * p2[i];
-      turn(s0[i], c0[i], value(a[i]), sv, cv);
-      with_derivatives(r[i].phi + a[i], sv, cv, s3[i], c3[i]);
-      rhs(s3[i], c3[i], r[i].nx - h2 * fx[i], r[i].ny - h2 * fy, r[i].m + h2 * m2[i], ik, p3[i], m3[i]);
-    }
-    for (int i = 0; i < NL; ++i) {
-      a[i] = h * p3[i];
-      turn(s0[i], c0[i], value(a[i]), sv, cv);
-      with_derivatives(r[i].phi + a[i], sv, cv, s4[i], c4[i]);
-      rhs(s4[i], c4[i], r[i].nx - h * fx[i], r[i].ny - h * fy, r[i].m + h * m3[i], ik, p4[i], m4[i]);
+    for (int st = 0; st < S; ++st) {
+      for (int i = 0; i < NL; ++i) {
+        const RodState<T>& q = r[i];
+        if (st == 0) {
+          with_derivatives(q.phi, s0[i], c0[i], sn[0][i], cs[0][i]);
+          rhs(sn[0][i], cs[0][i], q.nx, q.ny, q.m, ik, dp[0][i], dm[0][i]);
+          continue;
+        }
+        // The stage's increments of phi and m: h sum_j a_sj k_j (zero coefficients skipped; the loops unroll).
+        T a_phi = T(0.0), a_m = T(0.0);
+        bool first = true;
+        for (int j = 0; j < st; ++j) {
+          const double a = M::a[st][j];
+          if (a == 0.0) continue;
+          if (first) {
+            a_phi = (h * a) * dp[j][i];
+            a_m = (h * a) * dm[j][i];
+            first = false;
+          } else {
+            a_phi = a_phi + (h * a) * dp[j][i];
+            a_m = a_m + (h * a) * dm[j][i];
+          }
+        }
+        turn(s0[i], c0[i], value(a_phi), sv, cv);
+        with_derivatives(q.phi + a_phi, sv, cv, sn[st][i], cs[st][i]);
+        const double t = M::c[st] * h;
+        rhs(sn[st][i], cs[st][i], q.nx - t * fx[i], q.ny - t * fy, q.m + a_m, ik, dp[st][i], dm[st][i]);
+      }
     }
     for (int i = 0; i < NL; ++i) {
       RodState<T>& q = r[i];
-      q.x = q.x + h6 * (s1[i] + 2.0 * (s2[i] + s3[i]) + s4[i]);
-      q.y = q.y - h6 * (c1[i] + 2.0 * (c2[i] + c3[i]) + c4[i]);
-      const T dphi = h6 * (p1[i] + 2.0 * (p2[i] + p3[i]) + p4[i]);
-      q.phi = q.phi + dphi;
-      turn(s0[i], c0[i], value(dphi), sv, cv);
+      T bx = (h * M::b[0]) * sn[0][i], by = (h * M::b[0]) * cs[0][i], bp = (h * M::b[0]) * dp[0][i],
+        bm = (h * M::b[0]) * dm[0][i];
+      for (int j = 1; j < S; ++j) {
+        const double b = h * M::b[j];
+        if (b == 0.0) continue;
+        bx = bx + b * sn[j][i];
+        by = by + b * cs[j][i];
+        bp = bp + b * dp[j][i];
+        bm = bm + b * dm[j][i];
+      }
+      q.x = q.x + bx;
+      q.y = q.y - by;
+      q.phi = q.phi + bp;
+      turn(s0[i], c0[i], value(bp), sv, cv);
       s0[i] = sv;
       c0[i] = cv;
-      q.m = q.m + h6 * (m1[i] + 2.0 * (m2[i] + m3[i]) + m4[i]);
+      q.m = q.m + bm;
       q.nx = q.nx - h * fx[i];
       q.ny = q.ny - h * fy;
       sample(i, q);
     }
   }
 }
+
 }  // namespace detail
 
 //! Shoots NL translators from their bases (slider disk: p = 0, phi = 0) with base forces (n0x[i], n0y[i]) and
@@ -144,7 +203,14 @@ inline void shoot(const RodParams& p, const std::array<T, NL>& n0x, const std::a
     fx[i] = p.rod_density * gx[i];
   }
   const double fy = p.rod_density * gy;
-  detail::integrate_joints<NL>(r, s0, c0, p, fx, fy, sample);
+  auto integrate = [&](std::array<RodState<T>, NL>& rr, std::array<double, NL>& ss, std::array<double, NL>& cc,
+                       const std::array<T, NL>& ff) {
+    if (p.method == Integrator::rk4)
+      detail::integrate_joints<Rk4, NL>(rr, ss, cc, p, ff, fy, sample);
+    else
+      detail::integrate_joints<Butcher6, NL>(rr, ss, cc, p, ff, fy, sample);
+  };
+  integrate(r, s0, c0, fx);
   // Rigid tube along the PJ's end tangent, its weight W lumped at its midpoint: n jumps by -W, and the moment
   // balance of the tube about its start gives m_after = m_before - dp x n_after - dp/2 x W.
   const double wy = p.tube_mass * gy;
@@ -161,7 +227,7 @@ inline void shoot(const RodParams& p, const std::array<T, NL>& n0x, const std::a
     q.x = q.x + dpx;
     q.y = q.y + dpy;
   }
-  detail::integrate_joints<NL>(r, s0, c0, p, fx, fy, sample);
+  integrate(r, s0, c0, fx);
 }
 
 }  // namespace contimo::kin

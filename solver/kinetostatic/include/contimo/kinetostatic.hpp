@@ -86,9 +86,16 @@ struct KinetostaticResult {
   ShootingState state;  //!< the warm start for the next request
 };
 
+//! How the rods are integrated along each continuum joint.
+enum class Integrator {
+  rk4,  //!< classical Runge-Kutta, order 4, 4 stages per step
+  rk6,  //!< Butcher's Runge-Kutta, order 6, 7 stages per step
+};
+
 //! Numerical settings.
 struct KinetostaticOptions {
-  int steps_per_joint = 20;     //!< RK4 steps over each continuum joint (order 4)
+  Integrator integrator = Integrator::rk6;
+  int steps_per_joint = 6;      //!< integration steps over each continuum joint
   int max_iterations = 60;      //!< per Levenberg-Marquardt stage
   double tolerance = 1e-11;     //!< on the scaled residual (positions / L, tangents, forces / (K_b / L^2))
   int max_load_steps = 32;      //!< load increments allowed when a cold solve fails
