@@ -11,6 +11,7 @@
 #include "contimo_test/allocations.hpp"
 #include "contimo_test/bench_main.hpp"
 #include "contimo/kinetostatic.hpp"
+#include "contimo/loaded_robot_model.hpp"
 #include "kinetostatic_solver.hpp"
 
 
@@ -115,6 +116,37 @@ void BM_KinEvaluate(benchmark::State& state, bool jacobian) {
   }
 }
 
+// A plan under a 1 kg payload: the CDR paper's circle C2 (radius 150 mm, z = -175 mm) at 0.05 m/s, 20 ms samples
+// (~950), every sample an IK warm-started from the previous one (LoadedRobotModel). Baseline in the same run: the
+// same plan with the constant-curvature model. Counter s_per_sample: CPU time per sample (printed as 38u = 38 us).
+MotionSpec circle_c2(bool loaded) {
+  MotionSpec spec;
+  spec.segments.push_back(arc(Eigen::Vector2d(0.0, 0.0), 0.15, 0.0, 2.0 * 3.14159265358979323846, -0.175, -0.175));
+  spec.v_max = 0.05;
+  spec.a_max = 0.25;
+  if (loaded) {
+    spec.model = MotionModel::kinetostatic;
+    spec.load.force = Vec3(0.0, 0.0, -9.81);
+  }
+  return spec;
+}
+
+void BM_KinPlan(benchmark::State& state, bool loaded) {
+  const MotionSpec spec = circle_c2(loaded);
+  static const auto cc = make_model(model().description());
+  std::size_t samples = 0;
+  for (auto _ : state) {
+    const Trajectory t = plan_with_model(*cc, model(), spec);
+    if (t.status != Status::ok) state.SkipWithError(t.message.c_str());
+    samples += t.samples.size();
+    benchmark::DoNotOptimize(t.samples.data());
+  }
+  state.counters["s_per_sample"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK_CAPTURE(BM_KinPlan, circle_c2/cc, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_KinPlan, circle_c2/kinetostatic_1kg, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/plain, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/jacobian, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);
