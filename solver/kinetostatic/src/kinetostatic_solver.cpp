@@ -80,7 +80,7 @@ void KinetostaticSolver::shoot(const std::array<T, NL>& n0x, const std::array<T,
 
 template <int N>
 void KinetostaticSolver::evaluate_with_jacobian(const Vec18& X, const kin::Loads& loads, Vec15& R,
-                                                kin::Mat15x18& J) const {
+                                                kin::Mat15x18& J, kin::Tips* tips) const {
   // N = 4 directions: (n0x, n0y, m0, delta) of each translator; N = 3 when gravity is vertical, since delta then
   // enters only algebraically (through e) and its dual direction would stay zero.
   using D = Dual<N>;
@@ -100,6 +100,10 @@ void KinetostaticSolver::evaluate_with_jacobian(const Vec18& X, const kin::Loads
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const RodState<D>& t = tip[ui];
+    if (tips) {
+      tips->tip[ui] = RodState<double>{t.x.v, t.y.v, t.phi.v, t.nx.v, t.ny.v, t.m.v};
+      tips->phi_tube[ui] = phi_tube[ui].v;
+    }
     const double d = X(4 * i + 3);
     const Vec3 e(std::cos(d), std::sin(d), 0.0), de(-std::sin(d), std::cos(d), 0.0);
     const Vec3 base = X(12 + i) * u_[ui], target = P + attach_[ui];
@@ -125,12 +129,13 @@ void KinetostaticSolver::evaluate_with_jacobian(const Vec18& X, const kin::Loads
   R.segment<3>(12) = balance * inv_f;
 }
 
-bool KinetostaticSolver::evaluate(const Vec18& X, const kin::Loads& loads, Vec15& R, kin::Mat15x18* J) const {
+bool KinetostaticSolver::evaluate(const Vec18& X, const kin::Loads& loads, Vec15& R, kin::Mat15x18* J,
+                                  kin::Tips* tips) const {
   if (J) {
     if (loads.gravity.x() == 0.0 && loads.gravity.y() == 0.0)
-      evaluate_with_jacobian<3>(X, loads, R, *J);
+      evaluate_with_jacobian<3>(X, loads, R, *J, tips);
     else
-      evaluate_with_jacobian<4>(X, loads, R, *J);
+      evaluate_with_jacobian<4>(X, loads, R, *J, tips);
     return R.allFinite() && J->allFinite();
   }
   const double inv_l = 1.0 / p_.joint_length, inv_f = 1.0 / force_scale_;
@@ -145,6 +150,10 @@ bool KinetostaticSolver::evaluate(const Vec18& X, const kin::Loads& loads, Vec15
   }
   std::array<RodState<double>, 3> tip;
   shoot<3>(n0x, n0y, m0, delta, loads.gravity, tip, phi_tube, NoSample{});
+  if (tips) {
+    tips->tip = tip;
+    tips->phi_tube = phi_tube;
+  }
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const RodState<double>& t = tip[ui];
@@ -178,7 +187,7 @@ kin::LmOutcome KinetostaticSolver::run(Mode mode, Vec18& X, const kin::Loads& lo
   auto eval = [&](const Vec15& z, Vec15& r, kin::Mat15* J) {
     for (int k = 0; k < 15; ++k) Xw(free_index(mode, k)) = z(k);
     if (!J) return evaluate(Xw, loads, r, nullptr);
-    last.valid = evaluate(Xw, loads, last.R, &last.J);
+    last.valid = evaluate(Xw, loads, last.R, &last.J, &last.tips);
     last.X = Xw;
     r = last.R;
     for (int k = 0; k < 15; ++k) J->col(k) = last.J.col(free_index(mode, k));
@@ -357,11 +366,14 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, con
   // numbers, bit for bit), else evaluated here.
   Vec15 R;
   kin::Mat15x18 J;
-  if (last.valid && last.X == X && last.gravity == full.gravity && last.force == full.force) {
+  kin::Tips tips;
+  const bool reuse = last.valid && last.X == X && last.gravity == full.gravity && last.force == full.force;
+  if (reuse) {
     R = last.R;
     J = last.J;
+    tips = last.tips;
   } else {
-    evaluate(X, full, R, &J);
+    evaluate(X, full, R, &J, &tips);
   }
   Vec3 moment = load.moment;
   Vec3 balance = full.force;
@@ -369,7 +381,7 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, con
     tr.shape.clear();
     if (sample_shapes) tr.shape.reserve(static_cast<std::size_t>(2 * (rod_.steps + 1)));
   }
-  std::array<double, 3> n0x, n0y, m0, delta, phi_tubes;
+  std::array<double, 3> n0x, n0y, m0, delta;
   for (int i = 0; i < 3; ++i) {
     n0x[i] = X(4 * i);
     n0y[i] = X(4 * i + 1);
@@ -382,14 +394,18 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, con
     const Vec3 e(std::cos(delta[ui]), std::sin(delta[ui]), 0.0);
     out.translators[ui].shape.push_back(X(12 + i) * u_[ui] + s.x * e + Vec3(0.0, 0.0, s.y));
   };
-  std::array<RodState<double>, 3> tips;
-  shoot<3>(n0x, n0y, m0, delta, full.gravity, tips, phi_tubes, sample);
+  // The centrelines need one more integration, sampled; the tips are already at hand (and are not replaced, so
+  // the results are the same with and without shapes).
+  if (sample_shapes) {
+    kin::Tips again;
+    shoot<3>(n0x, n0y, m0, delta, full.gravity, again.tip, again.phi_tube, sample);
+  }
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     TranslatorResult& tr = out.translators[ui];
     const Vec3 e(std::cos(delta[ui]), std::sin(delta[ui]), 0.0), normal = e.cross(Vec3::UnitZ());
-    const RodState<double>& t = tips[ui];
-    const double phi_tube = phi_tubes[ui];
+    const RodState<double>& t = tips.tip[ui];
+    const double phi_tube = tips.phi_tube[ui];
     // A 2-D moment m in the (e, Z) plane is the 3-D vector m (e x Z).
     tr.tip_force = -(t.nx * e + Vec3(0.0, 0.0, t.ny));
     tr.tip_moment = -t.m * normal;
@@ -420,10 +436,9 @@ void KinetostaticSolver::finish(Mode mode, const Vec18& X, const Load& load, con
   const Eigen::Matrix<double, 15, 6> dz = -Jz.partialPivLu().solve(rhs);
   out.jacobian = dz.block<3, 3>(12, 0);
   out.compliance = dz.block<3, 3>(12, 3);
-  // And with q free: dq/dP = -(dR/dz_ik)^-1 dR/dP.
-  for (int k = 0; k < 15; ++k) Jz.col(k) = J.col(free_index(Mode::ik, k));
-  const Eigen::Matrix<double, 15, 3> dzp = -Jz.partialPivLu().solve(J.middleCols<3>(15));
-  out.inverse_jacobian = dzp.bottomRows<3>();
+  // And dq/dP at constant load: the derivative of the inverse map, the inverse of dP/dq (the same implicit-function
+  // derivative as solving the system with q free, without a second 15 x 15 factorisation).
+  out.inverse_jacobian = out.jacobian.inverse();
 }
 
 }  // namespace contimo

@@ -26,13 +26,20 @@ struct Loads {
   Vec3 force = Vec3::Zero();    // external force plus the platform's weight [N]
 };
 
-//! Residual R and Jacobian J (15 x 18) at X under the given loads, as evaluate() gives them.
+//! The translators' tip states and PJ end angles of an evaluation (values).
+struct Tips {
+  std::array<RodState<double>, 3> tip{};
+  std::array<double, 3> phi_tube{};
+};
+
+//! Residual R and Jacobian J (15 x 18) at X under the given loads, as evaluate() gives them, and the tips.
 struct Linearisation {
   bool valid = false;
   Vec18 X = Vec18::Zero();
   Vec3 gravity = Vec3::Zero(), force = Vec3::Zero();
   Vec15 R = Vec15::Zero();
   Mat15x18 J = Mat15x18::Zero();
+  Tips tips;
 };
 
 }  // namespace contimo::kin
@@ -48,7 +55,9 @@ class KinetostaticSolver {
 
   double stiffness() const { return stiffness_; }
   //! Residual and (optionally) the 15 x 18 Jacobian at X: exposed for the tests.
-  bool evaluate(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18* J) const;
+  //! `tips`, when given, receives the tip states (with J: the dual numbers' values, the same bits as plain ones).
+  bool evaluate(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18* J,
+                kin::Tips* tips = nullptr) const;
   kin::Loads loads(const Load& load, double fraction) const;
 
  private:
@@ -58,7 +67,8 @@ class KinetostaticSolver {
              const std::array<T, NL>& delta, const Vec3& g, std::array<kin::RodState<T>, NL>& tip,
              std::array<T, NL>& phi_tube, Sample&& sample) const;
   template <int N>
-  void evaluate_with_jacobian(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18& J) const;
+  void evaluate_with_jacobian(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18& J,
+                              kin::Tips* tips) const;
   //! The constant-curvature seed; `refine`: each translator's wrench refined alone against the cc tip.
   bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, bool refine, kin::Vec18& X,
                  std::string& why) const;
