@@ -24,7 +24,7 @@ LmOutcome levenberg_marquardt(Eigen::Matrix<double, N, 1>& x, Eval&& eval, const
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   LmOutcome out;
-  Vec r, r_trial, x_trial, h;
+  Vec r, r_trial, x_trial, h, newton = Vec::Zero();
   Mat J, J_trial;
   if (!eval(x, r, &J)) return out;
   out.residual = r.template lpNorm<Eigen::Infinity>();
@@ -36,7 +36,9 @@ LmOutcome levenberg_marquardt(Eigen::Matrix<double, N, 1>& x, Eval&& eval, const
   while (out.residual > tolerance && out.iterations < max_iterations && trials < 4 * max_iterations) {
     ++trials;
     if (mu < 1e-5) {
-      h = -J.partialPivLu().solve(r);
+      // A retry at a shorter fraction reuses the Newton step: J and r have not changed.
+      if (fraction == 1.0) newton = -J.partialPivLu().solve(r);
+      h = newton;
     } else {
       const Mat A = J.transpose() * J;
       Vec d = A.diagonal().cwiseMax(1e-12 * A.diagonal().maxCoeff());
