@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "lm.hpp"
 
@@ -64,15 +65,20 @@ kin::Loads KinetostaticSolver::loads(const Load& load, double fraction) const {
   return l;
 }
 
-template <int NL, class T, class Sample>
+template <int NL, bool PlaneFixed, class T, class Sample>
 void KinetostaticSolver::shoot(const std::array<T, NL>& n0x, const std::array<T, NL>& n0y, const std::array<T, NL>& m0,
                                const std::array<T, NL>& delta, const Vec3& g, std::array<RodState<T>, NL>& tip,
                                std::array<T, NL>& phi_tube, Sample&& sample) const {
   // Gravity in the bending plane (e, Z); its component normal to the plane is carried by the slider (README).
-  std::array<T, NL> gx;
+  // With the plane fixed (no dual direction along delta) it is a plain constant.
+  using G = std::conditional_t<PlaneFixed, double, T>;
+  std::array<G, NL> gx;
   for (int i = 0; i < NL; ++i) {
-    T s, c;
-    kin::sincos(delta[i], s, c);
+    G s, c;
+    if constexpr (PlaneFixed)
+      kin::sincos(kin::value(delta[i]), s, c);
+    else
+      kin::sincos(delta[i], s, c);
     gx[i] = g.x() * c + g.y() * s;
   }
   kin::shoot<NL>(rod_, n0x, n0y, m0, gx, g.z(), tip, phi_tube, sample);
@@ -96,7 +102,7 @@ void KinetostaticSolver::evaluate_with_jacobian(const Vec18& X, const kin::Loads
     delta[i] = N > 3 ? D::variable(X(4 * i + 3), N - 1) : D(X(4 * i + 3));
   }
   std::array<RodState<D>, 3> tip;
-  shoot<3>(n0x, n0y, m0, delta, loads.gravity, tip, phi_tube, NoSample{});
+  shoot<3, N == 3>(n0x, n0y, m0, delta, loads.gravity, tip, phi_tube, NoSample{});
   for (int i = 0; i < 3; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const RodState<D>& t = tip[ui];
@@ -245,7 +251,7 @@ bool KinetostaticSolver::cold_seed(Mode mode, const Vec3& given, const kin::Load
       using D3 = Dual<3>;  // the plane is fixed here: three directions
       std::array<RodState<D3>, 1> tip;
       std::array<D3, 1> phi_tube;
-      shoot<1>(std::array<D3, 1>{D3::variable(z(0), 0)}, std::array<D3, 1>{D3::variable(z(1), 1)},
+      shoot<1, true>(std::array<D3, 1>{D3::variable(z(0), 0)}, std::array<D3, 1>{D3::variable(z(1), 1)},
                std::array<D3, 1>{D3::variable(z(2), 2)}, std::array<D3, 1>{D3(delta)}, loads.gravity, tip, phi_tube,
                NoSample{});
       const RodState<D3>& t = tip[0];

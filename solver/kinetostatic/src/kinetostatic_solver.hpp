@@ -62,7 +62,8 @@ class KinetostaticSolver {
 
  private:
   //! NL translators (all three, or one for the cold seed) shot together; delta: their plane azimuths.
-  template <int NL, class T, class Sample>
+  //! PlaneFixed: delta carries no derivative (for a Dual T), so the in-plane gravity is a plain constant.
+  template <int NL, bool PlaneFixed = false, class T, class Sample>
   void shoot(const std::array<T, NL>& n0x, const std::array<T, NL>& n0y, const std::array<T, NL>& m0,
              const std::array<T, NL>& delta, const Vec3& g, std::array<kin::RodState<T>, NL>& tip,
              std::array<T, NL>& phi_tube, Sample&& sample) const;

@@ -119,9 +119,9 @@ inline void rhs(const T& s, const T& c, const T& nx, const T& ny, const T& m, do
 // - The translators are independent; they advance stage by stage together because one translator's stages form a
 //   chain of dependent operations (latency-bound), and interleaving three such chains lets the processor overlap
 //   them.
-template <class M, int NL, class T, class Sample>
+template <class M, int NL, class T, class F, class Sample>
 inline void integrate_joints(std::array<RodState<T>, NL>& r, std::array<double, NL>& s0, std::array<double, NL>& c0,
-                             const RodParams& p, const std::array<T, NL>& fx, double fy, Sample&& sample) {
+                             const RodParams& p, const std::array<F, NL>& fx, double fy, Sample&& sample) {
   constexpr int S = M::stages;
   const double h = p.joint_length / p.steps, ik = p.inv_stiffness;
   for (int i = 0; i < NL; ++i) sample(i, r[i]);
@@ -190,12 +190,14 @@ inline void integrate_joints(std::array<RodState<T>, NL>& r, std::array<double, 
 //! moments m0[i]; (gx[i], gy): the gravity vector's components in each bending plane [m/s^2]. Fills the tip states
 //! r[i] and phi_tube[i], the tangent angle at the PJ end. `sample(i, state)` is called at each of the
 //! 2 (steps + 1) nodes of translator i.
-template <int NL, class T, class Sample>
+//! G: the type of gx, T or (when it has no derivatives, e.g. a fixed plane) double, which spares the dual
+//! arithmetic of a constant.
+template <int NL, class T, class G, class Sample>
 inline void shoot(const RodParams& p, const std::array<T, NL>& n0x, const std::array<T, NL>& n0y,
-                  const std::array<T, NL>& m0, const std::array<T, NL>& gx, double gy, std::array<RodState<T>, NL>& r,
+                  const std::array<T, NL>& m0, const std::array<G, NL>& gx, double gy, std::array<RodState<T>, NL>& r,
                   std::array<T, NL>& phi_tube, Sample&& sample) {
   std::array<double, NL> s0, c0;
-  std::array<T, NL> fx;
+  std::array<G, NL> fx;
   for (int i = 0; i < NL; ++i) {
     r[i] = RodState<T>{T(0.0), T(0.0), T(0.0), n0x[i], n0y[i], m0[i]};
     s0[i] = 0.0;  // phi = 0 at the slider disk
@@ -204,7 +206,7 @@ inline void shoot(const RodParams& p, const std::array<T, NL>& n0x, const std::a
   }
   const double fy = p.rod_density * gy;
   auto integrate = [&](std::array<RodState<T>, NL>& rr, std::array<double, NL>& ss, std::array<double, NL>& cc,
-                       const std::array<T, NL>& ff) {
+                       const std::array<G, NL>& ff) {
     if (p.method == Integrator::rk4)
       detail::integrate_joints<Rk4, NL>(rr, ss, cc, p, ff, fy, sample);
     else
@@ -220,7 +222,7 @@ inline void shoot(const RodParams& p, const std::array<T, NL>& n0x, const std::a
     T s, c;
     detail::with_derivatives(q.phi, s0[i], c0[i], s, c);
     const T dpx = p.tube_length * s, dpy = -p.tube_length * c;
-    const T wx = p.tube_mass * gx[i];
+    const G wx = p.tube_mass * gx[i];
     q.nx = q.nx - wx;
     q.ny = q.ny - wy;
     q.m = q.m - (dpx * q.ny - dpy * q.nx) - 0.5 * (dpx * wy - dpy * wx);
