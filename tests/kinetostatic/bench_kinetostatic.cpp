@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <vector>
@@ -24,6 +25,19 @@ const KinetostaticModel& model() {
   static const KinetostaticModel m(load_robot_file(std::string(CONTIMO_SOURCE_ROBOT_DIR) + "/cdr.json"));
   return m;
 }
+
+// Baseline in the same run: the former integration, classical RK4 with 20 steps per joint (the default is
+// Butcher's RK6 with 6, at least as accurate: test KinetostaticPhysics.IntegratorOrders).
+const KinetostaticModel& rk4_model() {
+  static const KinetostaticModel m(model().description(), [] {
+    KinetostaticOptions o;
+    o.integrator = Integrator::rk4;
+    o.steps_per_joint = 20;
+    return o;
+  }());
+  return m;
+}
+const KinetostaticModel& model_of(bool baseline) { return baseline ? rk4_model() : model(); }
 
 Load payload() {
   Load l;
@@ -60,7 +74,7 @@ void report(benchmark::State& state, long allocations_before, long iterations) {
   state.counters["lm_iterations"] = benchmark::Counter(static_cast<double>(iterations) / n);
 }
 
-void BM_KinIk(benchmark::State& state, bool warm) {
+void BM_KinIk(benchmark::State& state, bool warm, bool baseline) {
   const Case& c = cases();
   std::size_t i = 0;
   long its = 0;
@@ -71,7 +85,7 @@ void BM_KinIk(benchmark::State& state, bool warm) {
     r.target = c.pose[i];
     r.load = payload();
     if (warm) r.warm_start = c.state[prev];
-    KinetostaticResult s = model().ik(r);
+    KinetostaticResult s = model_of(baseline).ik(r);
     benchmark::DoNotOptimize(s.actuation);
     its += s.iterations;
     i = (i + 1) % c.pose.size();
@@ -79,7 +93,7 @@ void BM_KinIk(benchmark::State& state, bool warm) {
   report(state, before, its);
 }
 
-void BM_KinFk(benchmark::State& state, bool warm) {
+void BM_KinFk(benchmark::State& state, bool warm, bool baseline) {
   const Case& c = cases();
   std::size_t i = 0;
   long its = 0;
@@ -90,7 +104,7 @@ void BM_KinFk(benchmark::State& state, bool warm) {
     r.actuation = c.state[i].actuation;
     r.load = payload();
     if (warm) r.warm_start = c.state[prev];
-    KinetostaticResult s = model().fk(r);
+    KinetostaticResult s = model_of(baseline).fk(r);
     benchmark::DoNotOptimize(s.pose);
     its += s.iterations;
     i = (i + 1) % c.pose.size();
@@ -149,15 +163,39 @@ BENCHMARK_CAPTURE(BM_KinPlan, circle_c2/cc, false)->Unit(benchmark::kMillisecond
 BENCHMARK_CAPTURE(BM_KinPlan, circle_c2/kinetostatic_1kg, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/plain, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KinEvaluate, cdr_1kg/jacobian, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/warm, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/cold, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/warm, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/cold, false, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg/warm, true, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/cold, false, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg/warm, true, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg_rk4_20/cold, false, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinIk, cdr_1kg_rk4_20/warm, true, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg_rk4_20/cold, false, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KinFk, cdr_1kg_rk4_20/warm, true, true)->Unit(benchmark::kMicrosecond);
+
+//! Console output, warm / cold ratios, and the ratios to the same run's baselines: the former integration
+//! (RK4, 20 steps) and, for plans, the constant-curvature plan.
+class RatioReporter : public contimo::test::WarmColdReporter {
+ public:
+  void Finalize() override {
+    WarmColdReporter::Finalize();
+    std::cout << "\nRK6 with 6 steps / RK4 with 20 steps (same run, CPU time):\n";
+    for (const char* n : {"BM_KinIk/%s/cold", "BM_KinIk/%s/warm", "BM_KinFk/%s/cold", "BM_KinFk/%s/warm"}) {
+      char now[64], base[64];
+      std::snprintf(now, sizeof now, n, "cdr_1kg");
+      std::snprintf(base, sizeof base, n, "cdr_1kg_rk4_20");
+      if (cpu_ns_.count(now) && cpu_ns_.count(base))
+        std::cout << "  " << now << ": " << cpu_ns_[now] / cpu_ns_[base] << "\n";
+    }
+    const char *loaded = "BM_KinPlan/circle_c2/kinetostatic_1kg", *cc = "BM_KinPlan/circle_c2/cc";
+    if (cpu_ns_.count(loaded) && cpu_ns_.count(cc))
+      std::cout << "plan under 1 kg / cc plan (same run, CPU time): " << cpu_ns_[loaded] / cpu_ns_[cc] << "\n";
+  }
+};
 
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  contimo::test::WarmColdReporter reporter;
+  RatioReporter reporter;
   return contimo::test::run_benchmarks(argc, argv, reporter);
 }
