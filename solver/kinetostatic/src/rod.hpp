@@ -110,7 +110,7 @@ inline void rhs(const T& s, const T& c, const T& nx, const T& ny, const T& m, do
 }
 
 // One joint of length L for NL translators at once, each from state r[i] with distributed force (fx[i], fy) per
-// unit length, by the explicit Runge-Kutta method M (a Butcher tableau, below); `sample(i, state)` sees every
+// unit length, by the explicit Runge-Kutta method M (a Butcher tableau, above); `sample(i, state)` sees every
 // node. (s0[i], c0[i]): sin and cos of r[i].phi's value, in and out.
 // - Each stage angle is the step's start angle plus an increment, so its sin and cos come from turning (s0, c0)
 //   (`turn`), not from libm: the same numbers to about an ulp at a fraction of the cost.
@@ -137,7 +137,7 @@ inline void integrate_joints(std::array<RodState<T>, NL>& r, std::array<double, 
           rhs(sn[0][i], cs[0][i], q.nx, q.ny, q.m, ik, dp[0][i], dm[0][i]);
           continue;
         }
-        // The stage's increments of phi and m: h sum_j a_sj k_j (zero coefficients skipped; the loops unroll).
+        // The stage's increments of phi and m: h sum_j a_sj k_j (zero coefficients skipped).
         T a_phi = T(0.0), a_m = T(0.0);
         bool first = true;
         for (int j = 0; j < st; ++j) {
