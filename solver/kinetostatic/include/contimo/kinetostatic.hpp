@@ -94,11 +94,11 @@ enum class Integrator {
 
 //! Numerical settings.
 struct KinetostaticOptions {
-  Integrator integrator = Integrator::rk6;
-  int steps_per_joint = 6;      //!< integration steps over each continuum joint
+  int steps_per_joint = 6;      //!< integration steps over each continuum joint (RK6: 6 match RK4's former 20)
   int max_iterations = 60;      //!< per Levenberg-Marquardt stage
   double tolerance = 1e-11;     //!< on the scaled residual (positions / L, tangents, forces / (K_b / L^2))
   int max_load_steps = 32;      //!< load increments allowed when a cold solve fails
+  Integrator integrator = Integrator::rk6;  //!< last, so existing aggregate initialisations keep their meaning
 };
 
 class KinetostaticSolver;
