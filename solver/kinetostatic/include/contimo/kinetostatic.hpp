@@ -94,7 +94,7 @@ enum class Integrator {
 
 //! Numerical settings.
 struct KinetostaticOptions {
-  int steps_per_joint = 6;      //!< integration steps over each continuum joint (RK6: 6 match RK4's former 20)
+  int steps_per_joint = 6;      //!< integration steps over each continuum joint (6 RK6 steps: more accurate than RK4 with 20)
   int max_iterations = 60;      //!< per Levenberg-Marquardt stage
   double tolerance = 1e-11;     //!< on the scaled residual (positions / L, tangents, forces / (K_b / L^2))
   int max_load_steps = 32;      //!< load increments allowed when a cold solve fails
