@@ -26,6 +26,22 @@ struct Loads {
   Vec3 force = Vec3::Zero();    // external force plus the platform's weight [N]
 };
 
+//! The translators' tip states and PJ end angles of an evaluation (values).
+struct Tips {
+  std::array<RodState<double>, 3> tip{};
+  std::array<double, 3> phi_tube{};
+};
+
+//! Residual R and Jacobian J (15 x 18) at X under the given loads, as evaluate() gives them, and the tips.
+struct Linearisation {
+  bool valid = false;
+  Vec18 X = Vec18::Zero();
+  Vec3 gravity = Vec3::Zero(), force = Vec3::Zero();
+  Vec15 R = Vec15::Zero();
+  Mat15x18 J = Mat15x18::Zero();
+  Tips tips;
+};
+
 }  // namespace contimo::kin
 
 namespace contimo {
@@ -39,16 +55,28 @@ class KinetostaticSolver {
 
   double stiffness() const { return stiffness_; }
   //! Residual and (optionally) the 15 x 18 Jacobian at X: exposed for the tests.
-  bool evaluate(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18* J) const;
+  //! `tips`, when given, receives the tip states (with J: the dual numbers' values, the same bits as plain ones).
+  bool evaluate(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18* J,
+                kin::Tips* tips = nullptr) const;
   kin::Loads loads(const Load& load, double fraction) const;
 
  private:
-  template <class T, class Sample>
-  kin::RodState<T> shoot(int i, const T& n0x, const T& n0y, const T& m0, const T& delta, const Vec3& g, T& phi_tube,
-                         Sample&& sample) const;
-  bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, kin::Vec18& X, std::string& why) const;
-  kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu) const;
-  void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, bool sample_shapes, KinetostaticResult& out) const;
+  //! NL translators (all three, or one for the cold seed) shot together; delta: their plane azimuths.
+  //! PlaneFixed: delta carries no derivative (for a Dual T), so the in-plane gravity is a plain constant.
+  template <int NL, bool PlaneFixed = false, class T, class Sample>
+  void shoot(const std::array<T, NL>& n0x, const std::array<T, NL>& n0y, const std::array<T, NL>& m0,
+             const std::array<T, NL>& delta, const Vec3& g, std::array<kin::RodState<T>, NL>& tip,
+             std::array<T, NL>& phi_tube, Sample&& sample) const;
+  template <int N>
+  void evaluate_with_jacobian(const kin::Vec18& X, const kin::Loads& loads, kin::Vec15& R, kin::Mat15x18& J,
+                              kin::Tips* tips) const;
+  //! The constant-curvature seed; `refine`: each translator's wrench refined alone against the cc tip.
+  bool cold_seed(kin::Mode mode, const Vec3& given, const kin::Loads& loads, bool refine, kin::Vec18& X,
+                 std::string& why) const;
+  //! LM from X on the mode's 15 unknowns; `last`: the last evaluation with the Jacobian.
+  kin::LmOutcome run(kin::Mode mode, kin::Vec18& X, const kin::Loads& loads, double mu, kin::Linearisation& last) const;
+  void finish(kin::Mode mode, const kin::Vec18& X, const Load& load, const kin::Linearisation& last, bool sample_shapes,
+              KinetostaticResult& out) const;
 
   const CdrParams p_;
   KinetostaticOptions options_;
