@@ -115,7 +115,17 @@ if [[ $ok != 1 ]]; then
 fi
 say "contimod in $name answers on domain $domain"
 [[ $(podman exec "$name" id -u) != 0 ]] || fail "contimod runs as root"
-podman logs "$name" 2>/dev/null | grep -q '^{"time":.*"msg":"started: .*profile=/etc/contimo/profile.xml' ||
+# contimod logs its start-up line just after it starts serving, and since one-shot clients find it in ~50 ms a
+# ping can be answered before that line is written (seen once): wait for it, bounded (~5 s).
+started=0
+for _ in $(seq 1 50); do
+  if podman logs "$name" 2>/dev/null | grep -q '^{"time":.*"msg":"started: .*profile=/etc/contimo/profile.xml'; then
+    started=1
+    break
+  fi
+  sleep 0.1
+done
+[[ $started == 1 ]] ||
   { podman logs "$name" 2>&1 | head -5; fail "no JSON start-up line naming the mounted profile on stdout"; }
 
 ik=(ik --robot cdr --position 0.075,0,-0.175 --json)
