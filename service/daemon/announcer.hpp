@@ -6,7 +6,8 @@
 //! and this is the fallback for a newcomer slower than that (a loaded machine). Without a second answer it waits
 //! for contimod's periodic announcement, up to a second. Fast DDS has no call to announce now, but it announces
 //! at once when the participant's user data changes, so this class bumps a counter in the user data 10 ms and
-//! again 60 ms after each discovery, one announcement serving every discovery within 5 ms of its time.
+//! again 60 ms after each discovery, one announcement serving every discovery within 5 ms of its time (so scheduled
+//! announcements are more than 5 ms apart: a flood of made-up participants costs at most 200 a second).
 
 #include <chrono>
 #include <condition_variable>

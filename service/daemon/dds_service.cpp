@@ -42,6 +42,23 @@ class DiscoveryListener final : public fdds::DomainParticipantListener {
   //! The pause before answering a new participant (see on_participant_discovery). It holds only this discovery
   //! thread: requests arrive on another.
   static constexpr std::chrono::milliseconds answer_delay{3};
+  //! Every byte of a participant announcement may come from a hostile peer: a flood of made-up participants must
+  //! not put this thread to sleep for good. At most this many delayed answers per second; beyond, newcomers are
+  //! answered at once (and the announcer still repeats the answer for them).
+  static constexpr int max_delayed_per_second = 30;
+  std::mutex delay_mutex;
+  std::chrono::steady_clock::time_point delay_window{};
+  int delayed_in_window = 0;
+
+  bool may_delay_answer() {
+    std::lock_guard<std::mutex> lock(delay_mutex);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - delay_window >= std::chrono::seconds(1)) {
+      delay_window = now;
+      delayed_in_window = 0;
+    }
+    return delayed_in_window++ < max_delayed_per_second;
+  }
 
   void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
@@ -52,7 +69,7 @@ class DiscoveryListener final : public fdds::DomainParticipantListener {
       // and the newcomer waits for our periodic announcement (up to 1 s) and then 70 ms more for the discovery
       // data it lost (its readers' initial acknack). Answering a few milliseconds later, when it listens, took
       // that from 9 of 20 one-shot `contimo ping` runs to none (announcer.hpp: the fallback for a slower one).
-      std::this_thread::sleep_for(answer_delay);
+      if (may_delay_answer()) std::this_thread::sleep_for(answer_delay);
       if (Announcer* a = announcer.load()) a->participant_discovered();
       return;
     }

@@ -40,7 +40,7 @@ else
   steps='deploy/setup.sh packages &&
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null &&
     cmake --build build -j2 --target contimo contimod contimo_calibration_tests contimo_bench -- --no-print-directory |
-      grep -E "error|Built target (contimo|contimod|contimo_calibration_tests|contimo_bench|contimo_local_solvers)$" &&
+      grep -E "error:|Built target (contimo|contimod|contimo_calibration_tests|contimo_bench|contimo_local_solvers)$" &&
     build/clients/contimo/contimo --local ik --robot cdr --position 0.3,0,-0.1 --constrained always | tail -1 &&
     build/tests/calibration/contimo_calibration_tests --gtest_brief=1 | tail -2'
 fi
