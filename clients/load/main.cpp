@@ -11,6 +11,8 @@
 #include <random>
 #include <thread>
 
+#include "contimo/constrained_ik.hpp"
+#include "contimo/ipopt_process.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/wire.hpp"  // the operations (--mix) by their wire names
@@ -34,6 +36,7 @@ struct Options {
   int domain = 0;
   std::string profile;
   bool json = false, warm_start = true;
+  bool in_process = false;  // constrained: time the same solve in this process before each request
   uint64_t seed = 1;
   int daemon_pid = 0;
 };
@@ -42,6 +45,7 @@ struct Op {
   std::string name;
   contimo_msgs::Operation op;
   double weight;
+  bool constrained = false;  // "constrained": ik with the constrained section, Ipopt every time (policy always)
 };
 
 struct Inputs {
@@ -88,6 +92,10 @@ std::vector<Op> parse_mix(const std::string& text) {
     const auto eq = item.find('=');
     const std::string name = item.substr(0, eq);
     const double w = eq == std::string::npos ? 1.0 : std::stod(item.substr(eq + 1));
+    if (name == "constrained") {
+      if (w > 0) ops.push_back({name, contimo_msgs::OP_IK, w, true});
+      continue;
+    }
     auto op = wire::parse_operation(name);
     if (!op) throw CLI::ValidationError("--mix", "unknown operation '" + name + "'");
     if (w > 0) ops.push_back({name, *op, w});
@@ -114,6 +122,41 @@ double pct(const std::vector<double>& v, double p) {
 struct PerOp {
   std::vector<double> latency_us;  // replies only (not timeouts)
   std::map<Code, uint64_t> codes;
+  std::vector<double> in_process_us;  // --in-process: the same constrained solves in this process
+  uint64_t differ = 0;                // --in-process: daemon answers not bit-equal to the in-process ones
+  uint64_t ipopt_iterations = 0;      // --in-process: Ipopt iterations of those solves, in all
+};
+
+//! --in-process: each constrained request is first solved here, the way a worker of the daemon solves it (the
+//! same process tuning, the same warm start: the previous answer's primal-dual point, kept by the same rule as
+//! the daemon's per-client cache), so the daemon's round trip can be compared with the solve alone in one run.
+class InProcessTwin {
+ public:
+  InProcessTwin(const std::string& robot, bool warm_start)
+      : registry_(RobotRegistry::load_directory(default_robot_dir())), warm_start_(warm_start) {
+    const RobotModel* m = registry_.find(robot);
+    if (!m) throw std::runtime_error("unknown robot '" + robot + "' in the local robot files");
+    ik_ = std::make_unique<ConstrainedIk>(*m);
+    constrained::configure_ipopt_process(true);  // as contimo-ipopt-worker does
+  }
+  //! Solves `request` here; returns the wall time [us] and leaves the answer in `answer`.
+  double solve(ConstrainedIkRequest request, ConstrainedIkResult& answer) {
+    if (warm_start_) request.warm_start = warm_;
+    const auto t0 = Clock::now();
+    answer = ik_->solve(request);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    const Status st = answer.solution.status;
+    if (warm_start_ && answer.used_ipopt() && !answer.warm_start.empty() &&
+        (st == Status::ok || st == Status::nearest_feasible))
+      warm_ = answer.warm_start;
+    return us;
+  }
+
+ private:
+  RobotRegistry registry_;
+  bool warm_start_;
+  std::unique_ptr<ConstrainedIk> ik_;
+  WarmStart warm_;
 };
 
 }  // namespace
@@ -129,7 +172,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
   app.add_option("--rate", o.rate, "Requests per second per client (0: closed loop, as fast as replies come)")
       ->capture_default_str();
-  app.add_option("--mix", o.mix, "Operation weights, e.g. ik=4,fk=1,ping=1")->capture_default_str();
+  app.add_option("--mix", o.mix, "Operation weights, e.g. ik=4,fk=1,ping=1; `constrained`: ik with Ipopt every time\n"
+                                  "(the constrained section, policy always)")->capture_default_str();
   app.add_option("--robot", o.robot, "Robot for ik/fk/describe")->capture_default_str();
   app.add_option("--timeout-ms", o.timeout_ms, "A request with no reply by then is lost")->capture_default_str();
   app.add_option("--warmup", o.warmup, "Requests per client before measuring")->capture_default_str();
@@ -139,6 +183,9 @@ int main(int argc, char** argv) {
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
   app.add_flag("!--no-warm-start", o.warm_start, "Ask the daemon not to seed from the last solution");
   app.add_flag("--json", o.json, "One JSON object instead of a table");
+  app.add_flag("--in-process", o.in_process,
+               "Solve each constrained request in this process first, as a daemon worker would, and report the\n"
+               "daemon's p50 against it (needs --clients 1: Ipopt runs in one thread here)");
   load::OneShotOptions shot;
   shot.command = {"ik", "--robot", "cdr", "--position", "0.075,0,-0.175"};
   auto* one_shot = app.add_subcommand(
@@ -180,6 +227,10 @@ int main(int argc, char** argv) {
     std::cerr << "contimo-load: " << e.what() << "\n";
     return 2;
   }
+  if (o.in_process && o.clients != 1) {
+    std::cerr << "contimo-load: --in-process needs --clients 1 (Ipopt is not thread-safe)\n";
+    return 2;
+  }
   std::vector<double> cumulative;
   double total_w = 0;
   for (const Op& op : ops) cumulative.push_back(total_w += op.weight);
@@ -205,7 +256,26 @@ int main(int argc, char** argv) {
   Clock::time_point t_start, t_end;
   long rss_start = 0, rss_peak = 0;
 
-  auto one = [&](client::Client& c, const Op& op, std::size_t k) {
+  std::unique_ptr<InProcessTwin> twin;
+  if (o.in_process) twin = std::make_unique<InProcessTwin>(o.robot, o.warm_start);
+  // One request; with --in-process a constrained one is solved here first (timed into `p` when given).
+  auto one = [&](client::Client& c, const Op& op, std::size_t k, PerOp* p = nullptr) {
+    if (op.constrained) {
+      ConstrainedIkRequest r;
+      r.target = inputs.targets[k];
+      r.policy = ConstrainedPolicy::always;
+      ConstrainedIkResult want;
+      const double local_us = twin ? twin->solve(r, want) : 0.0;
+      client::Result got = c.constrained_ik(o.robot, r, call);
+      if (twin && p) {
+        p->in_process_us.push_back(local_us);
+        p->ipopt_iterations += want.ipopt ? static_cast<uint64_t>(want.ipopt->iterations) : 0;
+        const ConstrainedIkResult g = client::constrained_of(got);
+        if (got.code != Code::ok && got.code != Code::nearest_feasible) ++p->differ;
+        else if (g.solution.pose != want.solution.pose || g.distance != want.distance) ++p->differ;
+      }
+      return got;
+    }
     switch (op.op) {
       case contimo_msgs::OP_IK: {
         IkRequest r;
@@ -247,8 +317,8 @@ int main(int argc, char** argv) {
           next += period;
         }
         const std::size_t which = std::min(choose(), ops.size() - 1);
-        const client::Result r = one(c, ops[which], input(rng));
         PerOp& p = mine[which];
+        const client::Result r = one(c, ops[which], input(rng), &p);
         ++p.codes[r.code];
         if (r.code != Code::timeout) p.latency_us.push_back(r.round_trip_us);
       }
@@ -272,7 +342,7 @@ int main(int argc, char** argv) {
   const long rss_end = o.daemon_pid > 0 ? rss_kb(o.daemon_pid) : 0;
   const double elapsed = std::chrono::duration<double>(t_end - t_start).count();
 
-  uint64_t lost = 0, misrouted = 0, late = 0;
+  uint64_t lost = 0, misrouted = 0, late = 0, differ = 0;
   for (auto& c : clients) {
     const client::Counters k = c->counters();
     misrouted += k.misrouted;
@@ -291,6 +361,9 @@ int main(int argc, char** argv) {
     PerOp merged;
     for (auto& r : results) {
       merged.latency_us.insert(merged.latency_us.end(), r[k].latency_us.begin(), r[k].latency_us.end());
+      merged.in_process_us.insert(merged.in_process_us.end(), r[k].in_process_us.begin(), r[k].in_process_us.end());
+      merged.differ += r[k].differ;
+      merged.ipopt_iterations += r[k].ipopt_iterations;
       for (auto& [code, n] : r[k].codes) merged.codes[code] += n;
     }
     std::sort(merged.latency_us.begin(), merged.latency_us.end());
@@ -311,7 +384,18 @@ int main(int argc, char** argv) {
     j["p99_us"] = pct(merged.latency_us, 0.99);
     j["p999_us"] = pct(merged.latency_us, 0.999);
     j["max_us"] = merged.latency_us.empty() ? 0.0 : merged.latency_us.back();
-    if (ops[k].op == contimo_msgs::OP_PING) ping_p50 = j["p50_us"];
+    if (!merged.in_process_us.empty()) {
+      std::sort(merged.in_process_us.begin(), merged.in_process_us.end());
+      const double local_p50 = pct(merged.in_process_us, 0.5);
+      j["in_process_p50_us"] = local_p50;
+      j["in_process_p99_us"] = pct(merged.in_process_us, 0.99);
+      if (local_p50 > 0) j["p50_vs_in_process"] = j["p50_us"].get<double>() / local_p50;
+      j["differ_from_in_process"] = merged.differ;
+      j["in_process_ipopt_iterations"] =
+          static_cast<double>(merged.ipopt_iterations) / static_cast<double>(merged.in_process_us.size());
+      differ += merged.differ;
+    }
+    if (ops[k].op == contimo_msgs::OP_PING && !ops[k].constrained) ping_p50 = j["p50_us"];
     per_op.emplace_back(ops[k].name, j);
   }
   for (auto& [name, j] : per_op) {
@@ -323,6 +407,7 @@ int main(int argc, char** argv) {
   report["lost"] = lost;
   report["misrouted"] = misrouted;
   report["late"] = late;
+  if (o.in_process) report["differ_from_in_process"] = differ;
   if (o.daemon_pid > 0) {
     report["daemon_rss_kb"] = {{"start", rss_start}, {"end", rss_end}, {"peak", rss_peak},
                                {"change_percent", rss_start > 0 ? 100.0 * static_cast<double>(rss_end - rss_start) /
@@ -349,9 +434,17 @@ int main(int argc, char** argv) {
     }
     std::printf("lost %llu, misrouted %llu, late %llu\n", static_cast<unsigned long long>(lost),
                 static_cast<unsigned long long>(misrouted), static_cast<unsigned long long>(late));
+    for (auto& [name, j] : per_op)
+      if (j.contains("in_process_p50_us"))
+        std::printf("%s in this process: p50 %.0f us, p99 %.0f us, %.1f Ipopt iterations; daemon p50 %.3fx of it; "
+                    "%llu answers differ\n",
+                    name.c_str(), j["in_process_p50_us"].get<double>(), j["in_process_p99_us"].get<double>(),
+                    j["in_process_ipopt_iterations"].get<double>(),
+                    j.value("p50_vs_in_process", 0.0),
+                    static_cast<unsigned long long>(j["differ_from_in_process"].get<uint64_t>()));
     if (o.daemon_pid > 0)
       std::printf("daemon RSS: %ld kB at start, %ld kB at end (%+.1f %%), peak %ld kB\n", rss_start, rss_end,
                   report["daemon_rss_kb"]["change_percent"].get<double>(), rss_peak);
   }
-  return lost == 0 && misrouted == 0 ? 0 : 1;
+  return lost == 0 && misrouted == 0 && differ == 0 ? 0 : 1;
 }

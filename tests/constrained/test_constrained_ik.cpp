@@ -148,6 +148,32 @@ TEST_P(ConstrainedIkTest, WarmStartFromThePreviousSolutionNeedsFewerIterations) 
   EXPECT_NEAR(warm.distance, cold.distance, 1e-7);
   ASSERT_TRUE(warm.ipopt && cold.ipopt);  // nearest_feasible answers come from Ipopt
   EXPECT_LT(warm.ipopt->iterations, cold.ipopt->iterations);
+  EXPECT_TRUE(warm.ipopt->warm_started);
+  EXPECT_FALSE(cold.ipopt->warm_started);
+}
+
+// A reachable target with policy always: Newton's configuration is the start, and a warm start from the answer to
+// a target beyond reach is left out; the answer is the cold one, bit for bit.
+TEST_P(ConstrainedIkTest, AWarmStartFarFromTheTargetIsNotUsed) {
+  const RobotModel& m = robot(GetParam());
+  ConstrainedIk solver(m);
+  ConstrainedIkRequest r;
+  r.target = m.type() == RobotType::cdr ? Vec3(0.40, 0.0, -0.175) : Vec3(0.2, 0.0, 0.0);
+  r.policy = ConstrainedPolicy::always;
+  const ConstrainedIkResult far = solver.solve(r);
+  ASSERT_FALSE(far.warm_start.empty());
+  for (const Vec3& target : interior_targets(m)) {
+    ConstrainedIkRequest q;
+    q.target = target;
+    q.policy = ConstrainedPolicy::always;
+    const ConstrainedIkResult cold = solver.solve(q);
+    q.warm_start = far.warm_start;
+    const ConstrainedIkResult warm = solver.solve(q);
+    ASSERT_TRUE(cold.ipopt && warm.ipopt);
+    EXPECT_FALSE(warm.ipopt->warm_started) << target.transpose();
+    EXPECT_EQ(warm.solution.actuation, cold.solution.actuation) << target.transpose();
+    EXPECT_EQ(warm.ipopt->iterations, cold.ipopt->iterations) << target.transpose();
+  }
 }
 
 TEST_P(ConstrainedIkTest, SameRequestSameAnswer) {

@@ -64,8 +64,9 @@ add_executable(test_service_e2e_constrained test_e2e_constrained.cpp ${CONTIMO_D
 target_link_libraries(test_service_e2e_constrained PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_service_e2e_constrained PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
                            CONSTRAINED_CLIENT_PATH="$<TARGET_FILE:contimo_constrained_client>"
-                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
-add_dependencies(test_service_e2e_constrained contimod contimo_constrained_client contimo contimo-ipopt-worker)
+                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>" LOAD_PATH="$<TARGET_FILE:contimo-load>")
+add_dependencies(test_service_e2e_constrained contimod contimo_constrained_client contimo contimo-ipopt-worker
+                 contimo-load)
 contimo_target_options(test_service_e2e_constrained)
 gtest_discover_tests(test_service_e2e_constrained DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 60 RUN_SERIAL TRUE

@@ -205,6 +205,32 @@ TEST(ConstrainedE2E, TheCliPrintsTheSameWithAndWithoutLocal) {
   }
 }
 
+// contimo-load's constrained measurement: each request solved in the load tool first, then by the daemon, with the
+// same warm start on both sides; every daemon answer must be bit-equal to its in-process twin (the ratio itself is
+// a benchmark figure, README "Benchmarks", not checked here).
+TEST(ConstrainedE2E, TheLoadToolsInProcessTwinGivesTheDaemonsAnswers) {
+  const int domain = test_domain();
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "2"});
+  client::Client c(client_options(domain));
+  ASSERT_TRUE(c.wait_for_service(Ms(10000)));
+  for (const char* robot : {"cdr", "planar"}) {
+    const auto out = test_support::run_command(std::string(LOAD_PATH) + " --domain " + std::to_string(domain) +
+                                               " --robot " + robot + " --clients 1 --mix constrained=1,ping=1" +
+                                               " --in-process --warmup 3 --requests 24 --duration 30 --json");
+    ASSERT_EQ(out.status, 0) << out.out;
+    const nlohmann::json j = nlohmann::json::parse(out.out);
+    const nlohmann::json& op = j.at("operations").at("constrained");
+    EXPECT_GT(op.at("requests").get<int>(), 0) << out.out;
+    EXPECT_EQ(op.at("differ_from_in_process").get<int>(), 0) << out.out;
+    EXPECT_GT(op.at("in_process_p50_us").get<double>(), 0.0) << out.out;
+    EXPECT_TRUE(op.contains("p50_vs_in_process")) << out.out;
+    EXPECT_EQ(j.at("lost").get<int>(), 0);
+  }
+  // Several clients cannot share one in-process Ipopt: a usage error, not a run.
+  EXPECT_EQ(test_support::run_command(std::string(LOAD_PATH) + " --domain " + std::to_string(domain) +
+                                      " --clients 2 --mix constrained=1 --in-process --requests 2 2>&1").status, 2);
+}
+
 // Ctrl-C on `contimo workspace` (daemon mode) cancels the daemon's job and exits 130.
 TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
   const int domain = test_domain();

@@ -74,7 +74,7 @@ class Constrained final : public ConstrainedHandler {
     if (r.warm_start() && res.used_ipopt() && !res.warm_start.empty() &&
         (st == Status::ok || st == Status::nearest_feasible))
       warm_.put(key, res.warm_start);
-    if (warm && res.used_ipopt()) res.solution.seed_source = SeedSource::client_cache;
+    if (warm && res.used_ipopt() && res.ipopt->warm_started) res.solution.seed_source = SeedSource::client_cache;
     reply.solve_time_us(us_since(t0));  // Newton, the pipe and the worker's solve: what the daemon spent
     wire::fill_reply(res, reply);
   }

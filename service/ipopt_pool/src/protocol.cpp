@@ -98,7 +98,7 @@ std::string encode_result(const ConstrainedIkResult& r, double solve_time_us) {
             {"max_violation", r.max_violation},
             {"active", active},
             {"ipopt", r.ipopt ? json{{"status", r.ipopt->status}, {"status_name", r.ipopt->status_name},
-                                     {"iterations", r.ipopt->iterations}}
+                                     {"iterations", r.ipopt->iterations}, {"warm_started", r.ipopt->warm_started}}
                               : json()},
             {"warm", r.warm_start.empty() ? json() : warm(r.warm_start)},
             {"solve_time_us", solve_time_us}};
@@ -133,7 +133,7 @@ ConstrainedIkResult decode_result(const std::string& body, double& solve_time_us
     r.active.push_back({a.at("name").get<std::string>(), a.at("value").get<double>(), a.at("bound").get<double>()});
   if (const json& ip = j.at("ipopt"); !ip.is_null())
     r.ipopt = IpoptDetails{ip.at("status").get<int>(), ip.at("status_name").get<std::string>(),
-                           ip.at("iterations").get<int>()};
+                           ip.at("iterations").get<int>(), ip.value("warm_started", false)};
   r.warm_start = warm(j.at("warm"));
   solve_time_us = j.at("solve_time_us").get<double>();
   return r;

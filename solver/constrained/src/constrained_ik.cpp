@@ -132,8 +132,14 @@ ConstrainedIkResult ConstrainedIk::solve(const ConstrainedIkRequest& r) const {
                                             : constrained::make_planar_problem(model_, r, x0);
   constrained::IpoptSettings settings;
   settings.max_iterations = o.max_iterations;
-  const constrained::IpoptOutcome ip = constrained::run_ipopt(*problem, settings, r.warm_start.empty() ? nullptr : &r.warm_start);
-  out.ipopt = IpoptDetails{ip.status, ip.status_name, ip.iterations};
+  // Ipopt's warm start (the previous answer's primal-dual point, started with a small barrier parameter) is left
+  // out when Newton reached the target: the cold start is then the target's own configuration, and a primal-dual
+  // point from another target's answer costs more iterations than it saves. CDR solves of random reachable
+  // targets (policy always) took 29.5 ms p50 warm against 11.9 ms cold that way (contimo-load --mix
+  // constrained=1 --in-process, same run). Beyond reach, the previous answer on the boundary is the better start.
+  const WarmStart* warm = r.warm_start.empty() || newton.status == Status::ok ? nullptr : &r.warm_start;
+  const constrained::IpoptOutcome ip = constrained::run_ipopt(*problem, settings, warm);
+  out.ipopt = IpoptDetails{ip.status, ip.status_name, ip.iterations, ip.warm_started};
   if (ip.x.size() != problem->n() || !ip.x.allFinite()) {
     sol.status = Status::not_converged;
     sol.message = "Ipopt returned no point (" + ip.status_name + ")";

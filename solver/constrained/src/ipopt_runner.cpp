@@ -156,6 +156,7 @@ IpoptOutcome run_ipopt(const NlpProblem& problem, const IpoptSettings& settings,
   o.SetNumericValue("warm_start_mult_bound_push", use_warm ? 1e-9 : 1e-3);
   o.SetNumericValue("mu_init", use_warm ? 1e-6 : 0.1);
   IpoptOutcome out;
+  out.warm_started = use_warm;
   // An empty file name: never read ./ipopt.opt from the working directory.
   if (!initialized && app->Initialize("") != Ipopt::Solve_Succeeded) {
     out.status_name = "Initialize_Failed";

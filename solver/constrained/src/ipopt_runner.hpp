@@ -19,6 +19,7 @@ struct IpoptOutcome {
   std::string status_name;
   bool success = false;    // Solve_Succeeded or Solved_To_Acceptable_Level
   int iterations = 0;
+  bool warm_started = false;  // `warm` matched the problem and was used
   Eigen::VectorXd x;
   WarmStart warm;          // x and multipliers at the end
 };

@@ -54,6 +54,7 @@ struct IpoptDetails {
   int status = 0;            //!< Ipopt's ApplicationReturnStatus
   std::string status_name;   //!< its name ("Solve_Succeeded", ...)
   int iterations = 0;
+  bool warm_started = false; //!< the request's warm start was used (ConstrainedIk::solve says when it is not)
 };
 
 struct ConstrainedIkResult {
@@ -73,7 +74,9 @@ struct ConstrainedIkResult {
 class ConstrainedIk {
  public:
   explicit ConstrainedIk(const RobotModel& model);
-  //! Never throws; validates the request, then solves (one Ipopt at a time per process).
+  //! Never throws; validates the request, then solves (one Ipopt at a time per process). The request's warm start
+  //! is not used when Newton reaches the target (its configuration is then the start): from another target's
+  //! answer it costs Ipopt more iterations than it saves.
   ConstrainedIkResult solve(const ConstrainedIkRequest& request) const;
 
  private:
