@@ -1,9 +1,9 @@
-add_library(contimo_cli_core STATIC text_util.cpp format.cpp local_backend.cpp cmd_plan.cpp svg_plot.cpp)
+add_library(contimo_cli_core STATIC text_util.cpp format.cpp local_backend.cpp cmd_plan.cpp svg_plot.cpp svg_panel.cpp)
 target_include_directories(contimo_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajectory CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_cli_core)
 # Workspace and constrained-IK commands (cmd_workspace.cpp, cmd_constrained.cpp).
-target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp local_solvers.cpp)
+target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp local_solvers.cpp cmd_design.cpp)
 target_link_libraries(contimo_cli_core PUBLIC contimo::constrained CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 # Calibration and accuracy commands (cmd_calibration.cpp): calibrate, calibrate-sample, evaluate, backlash.

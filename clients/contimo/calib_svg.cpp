@@ -1,5 +1,7 @@
 #include "calib_svg.hpp"
 
+#include "svg_panel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,19 +16,7 @@ std::string num(double v) {
   return buf;
 }
 
-// A colour from dark blue (0) through green to yellow (1), a perceptually ordered ramp.
-std::string ramp(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  const double s = u * 4.0;
-  const int k = std::min(3, static_cast<int>(s));
-  const double f = s - k;
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(stops[k][0] + f * (stops[k + 1][0] - stops[k][0])),
-                static_cast<int>(stops[k][1] + f * (stops[k + 1][1] - stops[k][1])),
-                static_cast<int>(stops[k][2] + f * (stops[k + 1][2] - stops[k][2])));
-  return buf;
-}
+using svg::ramp;
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "cmd_calibration.hpp"
 #include "cmd_plan.hpp"
 #include "cmd_constrained.hpp"
+#include "cmd_design.hpp"
 #include "cmd_workspace.hpp"
 #include "contimo/backlash.hpp"
 #include "format.hpp"
@@ -126,6 +127,8 @@ int run(int argc, char** argv) {
   for (CLI::App* sub : {fk, ik, describe, demo}) sub->fallthrough();
   cli::WorkspaceOptions workspace_options;  // workspace analysis (cmd_workspace.cpp)
   auto* workspace = cli::add_workspace_command(app, workspace_options);
+  cli::DesignOptions design_options;  // design studies (cmd_design.cpp)
+  auto* design = cli::add_design_command(app, design_options);
   cli::ConstrainedCliOptions constrained_options;  // ik --constrained (cmd_constrained.cpp)
   cli::add_constrained_option(*ik, constrained_options);
   cli::PlanOptions plan_options;  // plan: trajectories (cmd_plan.cpp)
@@ -209,6 +212,7 @@ int run(int argc, char** argv) {
   try {
     if (demo->parsed()) return run_demo(*backend);
     if (workspace->parsed()) return cli::run_workspace(*backend, o.robot, workspace_options, o.json, o.local);
+    if (design->parsed()) return cli::run_design(*backend, o.robot, design_options, o.json, o.local);
     if (plan->parsed()) {
       if (o.robot.empty()) throw CLI::RequiredError("--robot");
       return cli::run_plan(*backend, o.robot, plan_options, o.json);

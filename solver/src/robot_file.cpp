@@ -179,6 +179,22 @@ CdrParams read_cdr(const Node& root) {
     auto gv = m.numbers<3>("gravity");
     p.material.gravity = Vec3(gv[0], gv[1], gv[2]);
   }
+  // Optional (files without it keep the tube clearance alone): solver/constrained/CDR-INTERFERENCE.md.
+  p.interference.body_diameter = p.tube_diameter;
+  p.interference.guideway_clearance = p.tube_diameter;
+  if (root.has("interference")) {
+    Node in = root.child("interference");
+    auto flag = [&](const std::string& k, bool dflt) {
+      if (!in.has(k)) return dflt;
+      const json& v = in.get(k);
+      if (!v.is_boolean()) in.fail(in.key(k), std::string("expected true or false, got ") + type_name(v));
+      return v.get<bool>();
+    };
+    p.interference.structural = flag("structural", false);
+    p.interference.workspace_box = flag("workspace_box", false);
+    if (in.has("body_diameter")) p.interference.body_diameter = in.positive("body_diameter");
+    if (in.has("guideway_clearance")) p.interference.guideway_clearance = in.non_negative("guideway_clearance");
+  }
   return p;
 }
 
@@ -438,6 +454,11 @@ std::string describe_json(const RobotDescription& d, int indent) {
     j["joints"] = {{"length", p.joint_length}, {"max_bending", p.max_bending}};
     j["tube"] = {{"length", p.tube_length}, {"diameter", p.tube_diameter}};
     j["platform"] = {{"attachment_radius", p.attach_radius}, {"attachment_angles", p.attach_angle}};
+    const CdrInterference& in = p.interference;
+    // Written only when it says more than the defaults, so descriptions of older files stay as they were.
+    if (in.structural || in.workspace_box || in.body_diameter != p.tube_diameter || in.guideway_clearance != p.tube_diameter)
+      j["interference"] = {{"structural", in.structural}, {"workspace_box", in.workspace_box},
+                         {"body_diameter", in.body_diameter}, {"guideway_clearance", in.guideway_clearance}};
     const CdrMaterial& m = p.material;
     j["material"] = {{"youngs_modulus", m.youngs_modulus},         {"backbone_diameter", m.backbone_diameter},
                      {"backbones", m.backbones},                   {"rod_linear_density", m.rod_linear_density},

@@ -8,6 +8,8 @@ add_executable(contimo_constrained_tests
   test_nlp_derivatives.cpp
   test_constrained_ik.cpp
   test_workspace.cpp
+  test_cdr_interference.cpp
+  test_design_study.cpp
 )
 target_link_libraries(contimo_constrained_tests PRIVATE contimo_constrained_internal GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_constrained_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
@@ -43,3 +45,8 @@ add_test(NAME cli.workspace_planar COMMAND contimo --local workspace --robot pla
 set_tests_properties(cli.workspace_planar PROPERTIES PASS_REGULAR_EXPRESSION "\"area_mm2\"" LABELS "constrained;cli")
 add_test(NAME cli.ik_constrained_nearest COMMAND contimo --local ik --robot cdr --position 0.4,0,-0.175 --constrained always --json)
 set_tests_properties(cli.ik_constrained_nearest PROPERTIES PASS_REGULAR_EXPRESSION "\"status\":\"nearest_feasible\"" LABELS "constrained;cli")
+add_test(NAME cli.design_cdr_coarse COMMAND contimo --local design --robot cdr --sweep alpha=60:80:10
+         --sweep L=0.05:0.07:0.01 --resolution 0.03 --json)
+set_tests_properties(cli.design_cdr_coarse PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"designs\":\\[\\{\"L\":0\\.05,\"alpha\":1\\.04719[0-9]*,\"volume\":[0-9.e-]+\\}.*\"optimum\":\\{\"L\""
+  LABELS "constrained;cli")

@@ -14,6 +14,7 @@ namespace {
 bool newton_answer_holds(const RobotModel& m, const Solution& s, const ConstrainedOptions& o) {
   if (s.status != Status::ok) return false;
   if (m.type() == RobotType::cdr && o.interference && tube_clearance(m, s).minCoeff() < 0.0) return false;
+  if (o.interference && structural_interference(m, s).interferes()) return false;
   return !(o.min_singularity > 0.0) || s.singularity.min_b >= o.min_singularity;
 }
 

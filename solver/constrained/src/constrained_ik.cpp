@@ -61,6 +61,7 @@ double violations(const NlpProblem& p, const VectorXd& x, std::vector<ActiveCons
 // Constraints the NLP has beyond the Newton solver's limits, checked at a Newton solution.
 bool extra_constraints_hold(const RobotModel& m, const Solution& s, const ConstrainedOptions& o) {
   if (m.type() == RobotType::cdr && o.interference && tube_clearance(m, s).minCoeff() < 0.0) return false;
+  if (o.interference && structural_interference(m, s).interferes()) return false;
   // Same measure as the NLP: the smallest normalised |B_ii|.
   return !(o.min_singularity > 0.0) || s.singularity.min_b >= o.min_singularity;
 }
@@ -161,7 +162,14 @@ ConstrainedIkResult ConstrainedIk::solve(const ConstrainedIkRequest& r) const {
   if (out.active.empty() && s.singularity.min_b < 1e-3)
     out.active.push_back({"reach (serial singularity)", s.singularity.min_b, 0.0});
   const bool feasible = out.max_violation <= 1e-8;
-  if (feasible && out.distance <= o.tolerance) {
+  // The NLP keeps the tubes clear but does not model the structural interferences (CDR-INTERFERENCE.md):
+  // they are checked here, and an answer that hits one is refused by name.
+  const StructuralInterference hit = o.interference ? structural_interference(model_, s) : StructuralInterference{};
+  if (hit.interferes()) {
+    s.status = Status::limit_violation;
+    s.message = "the constrained answer interferes: " + hit.message();
+    out.active.push_back({"interference " + hit.kind, hit.clearance, 0.0});
+  } else if (feasible && out.distance <= o.tolerance) {
     s.status = Status::ok;
     s.message.clear();
   } else if (feasible && ip.success) {

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "cdr_geometry.hpp"
+#include "cdr_interference.hpp"
 #include "cdr_model.hpp"
 
 namespace contimo {
@@ -54,6 +55,12 @@ int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const V
   std::array<std::array<double, CdrModel::kMaxRoots>, 3> q;
   std::array<int, 3> n{};
   std::array<CdrModel::ChainRoot, CdrModel::kMaxRoots> roots;
+  if (p.interference.workspace_box) {
+    // The design cuboid bounds the workspace itself (CDR paper §2.2), interference checks or not.
+    Vec3 lo, hi;
+    cdr::workspace_box(p, lo, hi);
+    if ((P - lo).minCoeff() < 0.0 || (hi - P).minCoeff() < 0.0) return 0;
+  }
   for (std::size_t i = 0; i < 3; ++i) {
     const Vec3 c = P + chains[i].attach;
     // Cheap necessary condition first: the tip is at most the straight length 2L + D from the guideway segment.
@@ -75,7 +82,9 @@ int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const V
     if (n[i] == 0) return 0;
   }
   if (!interference) return 1;
-  // Any combination of feasible roots (working modes) whose tubes keep clear makes the cell feasible.
+  // Any combination of feasible roots (working modes) whose tubes keep clear, and, with the structural model,
+  // whose translators keep clear of each other and of the guideways, makes the cell feasible.
+  const bool structural = p.interference.structural;
   for (int a = 0; a < n[0]; ++a)
     for (int b = 0; b < n[1]; ++b)
       for (int c = 0; c < n[2]; ++c) {
@@ -83,9 +92,15 @@ int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const V
         std::array<cdr::TubeAxis, 3> ax;
         for (std::size_t i = 0; i < 3; ++i)
           ax[i] = cdr::tube_axis(p, chains[i], q[i][static_cast<std::size_t>(k[i])], w[i][static_cast<std::size_t>(k[i])]);
-        if (cdr::tube_clearance(p, ax[0], ax[1]) >= 0.0 && cdr::tube_clearance(p, ax[0], ax[2]) >= 0.0 &&
-            cdr::tube_clearance(p, ax[1], ax[2]) >= 0.0)
-          return 1;
+        if (!(cdr::tube_clearance(p, ax[0], ax[1]) >= 0.0 && cdr::tube_clearance(p, ax[0], ax[2]) >= 0.0 &&
+              cdr::tube_clearance(p, ax[1], ax[2]) >= 0.0))
+          continue;
+        if (!structural) return 1;
+        const std::array<double, 3> qs{q[0][static_cast<std::size_t>(a)], q[1][static_cast<std::size_t>(b)],
+                                       q[2][static_cast<std::size_t>(c)]};
+        const std::array<cdr::Vec2, 3> ws{w[0][static_cast<std::size_t>(a)], w[1][static_cast<std::size_t>(b)],
+                                          w[2][static_cast<std::size_t>(c)]};
+        if (cdr::structural_interference(p, chains, qs, ws, P).kind == cdr::InterferenceKind::none) return 1;
       }
   return 2;
 }
@@ -96,8 +111,16 @@ void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, st
   const double res = req.resolution;
   Vec3 lo, hi;
   const bool cdr = model.type() == RobotType::cdr;
-  if (cdr) cdr_box(model.description().cdr(), lo, hi);
-  else planar_box(model.description().planar(), req.phi, lo, hi);
+  if (cdr) {
+    const CdrParams& p = model.description().cdr();
+    cdr_box(p, lo, hi);
+    if (p.interference.workspace_box) {
+      Vec3 blo, bhi;
+      cdr::workspace_box(p, blo, bhi);
+      lo = lo.cwiseMax(blo);
+      hi = hi.cwiseMin(bhi);
+    }
+  } else planar_box(model.description().planar(), req.phi, lo, hi);
   std::array<int, 3> first{}, last{};
   for (int k = 0; k < (cdr ? 3 : 2); ++k) {
     first[static_cast<std::size_t>(k)] = static_cast<int>(std::floor(lo(k) / res));

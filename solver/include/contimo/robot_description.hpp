@@ -24,6 +24,15 @@ struct CdrMaterial {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  //!< [m/s^2]
 };
 
+//! The CDR's structural interferences beyond the tube clearance (CDR paper §2.2 as read in
+//! solver/constrained/CDR-INTERFERENCE.md). Off unless the robot file's `interference` block turns them on.
+struct CdrInterference {
+  bool structural = false;        //!< check translator bodies against each other and against the guideways
+  double body_diameter = 0.0;     //!< envelope diameter of a joint or tube [m] (file default: the tube diameter)
+  double guideway_clearance = 0.0;  //!< least distance of a translator's axis from a guideway's axis [m]
+  bool workspace_box = false;     //!< the platform must lie in the cuboid Omega_initial
+};
+
 //! Continuum Delta Robot (CDR paper; solver/MODELS.md §2).
 struct CdrParams {
   double inclination = 0.0;              //!< alpha: guideway angle above the XY plane [rad] (the chains' mean)
@@ -38,6 +47,7 @@ struct CdrParams {
   std::array<double, 3> attach_radius{}; //!< |r_i|: platform attachment radius [m]
   std::array<double, 3> attach_angle{};  //!< phi_i: platform attachment azimuth [rad]
   CdrMaterial material;
+  CdrInterference interference;
 
   //! True when every guideway has the same inclination and no slider offset: the form that the kinetostatic
   //! and constrained solvers model.

@@ -84,4 +84,17 @@ class ConstrainedIk {
 //! (1-2, 1-3, 2-3) minus the tube diameter [m]; negative means the tubes collide. Zero for planar robots.
 Vec3 tube_clearance(const RobotModel& model, const Solution& solution);
 
+//! The first structural interference of a solved CDR configuration (robot file `interference`: translators
+//! against each other and against the guideways, the platform in the design cuboid;
+//! solver/constrained/CDR-INTERFERENCE.md). kind "none" when clear, when the file turns the model off, or for
+//! planar robots. Chains are 1-based here, as in messages.
+struct StructuralInterference {
+  std::string kind = "none";  //!< none, translator-translator, translator-guideway, outside-workspace-cuboid
+  int chain = 0, other = 0;   //!< the translator and the other translator (or the guideway's chain); 0 if n/a
+  double clearance = 0.0;     //!< distance minus the allowed distance [m]; negative when it interferes
+  bool interferes() const { return kind != "none"; }
+  std::string message() const;  //!< a sentence naming it, empty when clear
+};
+StructuralInterference structural_interference(const RobotModel& model, const Solution& solution);
+
 }  // namespace contimo

@@ -1,0 +1,130 @@
+// Design studies (contimo/design_study.hpp): the designs a sweep makes, what each design keeps fixed, that a
+// design's measure is the workspace of its own robot, the optimum, determinism across threads and cancellation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "contimo/design_study.hpp"
+
+namespace contimo {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+RobotDescription file(const char* name) {
+  return load_robot_file(std::string(CONTIMO_SOURCE_ROBOT_DIR) + "/" + name + ".json");
+}
+
+DesignStudyRequest cdr_request(double res) {
+  DesignStudyRequest r;
+  r.sweeps = {{"alpha", 60 * kDeg, 80 * kDeg, 10 * kDeg}, {"L", 0.05, 0.07, 0.01}};
+  r.resolution = res;
+  return r;
+}
+
+TEST(DesignStudy, SweepValuesIncludeBothEndsAndTheGridIsTheirProduct) {
+  EXPECT_EQ(DesignSweep({"L", 0.040, 0.080, 0.001}).values().size(), 41u);
+  EXPECT_NEAR(DesignSweep({"L", 0.040, 0.080, 0.001}).values().back(), 0.080, 1e-12);
+  EXPECT_EQ(DesignSweep({"alpha", 45 * kDeg, 85 * kDeg, 1 * kDeg}).values().size(), 41u);
+  EXPECT_TRUE(DesignSweep({"L", 0.08, 0.04, 0.001}).values().empty());
+  EXPECT_TRUE(DesignSweep({"L", 0.04, 0.08, 0.0}).values().empty());
+  std::string problem;
+  const auto grid = design_grid(file("cdr"), cdr_request(0.02), problem);
+  ASSERT_EQ(grid.size(), 9u) << problem;
+  EXPECT_NEAR(grid[1][0], 60 * kDeg, 1e-12);  // the last sweep runs fastest
+  EXPECT_NEAR(grid[1][1], 0.06, 1e-12);
+  DesignStudyRequest bad = cdr_request(0.02);
+  bad.sweeps[1].name = "r_base";
+  EXPECT_TRUE(design_grid(file("cdr"), bad, problem).empty());
+  EXPECT_NE(problem.find("r_base"), std::string::npos) << problem;
+  bad.sweeps[1].name = "alpha";
+  EXPECT_TRUE(design_grid(file("cdr"), bad, problem).empty());
+  EXPECT_NE(problem.find("twice"), std::string::npos) << problem;
+}
+
+TEST(DesignStudy, CdrVariantKeepsTheSlidersLowestReachTravelAndTubeOrTranslatorLength) {
+  const RobotDescription base = file("cdr");
+  const CdrParams& b = base.cdr();
+  DesignStudyRequest r = cdr_request(0.02);
+  const CdrParams v = design_variant(base, r, {80 * kDeg, 0.05}).cdr();
+  EXPECT_DOUBLE_EQ(v.inclination, 80 * kDeg);
+  EXPECT_DOUBLE_EQ(v.chain_inclination[2], 80 * kDeg);
+  EXPECT_NEAR(v.q_min * std::cos(v.inclination), b.q_min * std::cos(b.inclination), 1e-12);  // d_op,min
+  EXPECT_NEAR(v.q_max - v.q_min, b.q_max - b.q_min, 1e-12);
+  EXPECT_DOUBLE_EQ(v.joint_length, 0.05);
+  EXPECT_DOUBLE_EQ(v.tube_length, b.tube_length);
+  r.hold = CdrHold::translator_length;
+  const CdrParams t = design_variant(base, r, {80 * kDeg, 0.05}).cdr();
+  EXPECT_NEAR(2 * t.joint_length + t.tube_length, 2 * b.joint_length + b.tube_length, 1e-12);
+  EXPECT_THROW(design_variant(base, r, {95 * kDeg, 0.05}), std::invalid_argument);
+  // The base design itself comes back unchanged (Table 1: alpha = 70 deg, L = 60 mm).
+  const CdrParams same = design_variant(base, cdr_request(0.02), {b.inclination, b.joint_length}).cdr();
+  EXPECT_NEAR(same.q_min, b.q_min, 1e-12);
+  EXPECT_NEAR(same.q_max, b.q_max, 1e-12);
+}
+
+TEST(DesignStudy, EachMeasureIsItsOwnRobotsWorkspaceAndTheOptimumIsTheLargest) {
+  const RobotDescription base = file("cdr");
+  DesignStudyRequest r = cdr_request(0.025);
+  r.threads = 2;
+  const DesignStudyResult s = run_design_study(base, r);
+  ASSERT_EQ(s.status, Status::ok) << s.message;
+  ASSERT_EQ(s.designs.size(), 9u);
+  ASSERT_GE(s.optimum, 0);
+  for (const DesignPoint& d : s.designs) {
+    ASSERT_EQ(d.status, Status::ok) << d.message;
+    EXPECT_LE(d.measure, s.designs[static_cast<std::size_t>(s.optimum)].measure);
+  }
+  // Design 4 (alpha 70 deg, L 60 mm) analysed directly.
+  WorkspaceRequest w;
+  w.resolution = r.resolution;
+  const WorkspaceResult direct = analyse_workspace(*make_model(design_variant(base, r, s.designs[4].values)), w);
+  EXPECT_DOUBLE_EQ(direct.measure, s.designs[4].measure);
+  EXPECT_GT(direct.measure, 0.0);
+  // Designs differ: the study is not returning one number nine times.
+  EXPECT_NE(s.designs.front().measure, s.designs.back().measure);
+  r.threads = 1;
+  const DesignStudyResult one = run_design_study(base, r);
+  for (std::size_t i = 0; i < s.designs.size(); ++i) EXPECT_EQ(one.designs[i].measure, s.designs[i].measure);
+}
+
+TEST(DesignStudy, PlanarAreaShrinksOrGrowsWithTheBaseRadiusAndKeepsBoundaries) {
+  DesignStudyRequest r;
+  r.sweeps = {{"r_base", 0.20, 0.35, 0.05}};
+  r.resolution = 0.005;
+  const DesignStudyResult s = run_design_study(file("planar"), r);
+  ASSERT_EQ(s.status, Status::ok) << s.message;
+  ASSERT_EQ(s.designs.size(), 4u);
+  for (const DesignPoint& d : s.designs) {
+    EXPECT_EQ(d.status, Status::ok);
+    if (d.measure > 0.0) {
+      EXPECT_FALSE(d.boundary.empty());
+    }
+  }
+  EXPECT_NE(s.designs.front().measure, s.designs.back().measure);
+  // The shipped r_Base (285 mm) analysed directly equals its design's area.
+  r.sweeps = {{"r_base", 0.285, 0.285, 0.005}};
+  const DesignStudyResult one = run_design_study(file("planar"), r);
+  WorkspaceRequest w;
+  w.resolution = r.resolution;
+  ASSERT_EQ(one.designs.size(), 1u);
+  EXPECT_DOUBLE_EQ(one.designs[0].measure, analyse_workspace(*make_model(file("planar")), w).measure);
+}
+
+TEST(DesignStudy, CancelStopsTheStudy) {
+  std::atomic<bool> cancel{false};
+  DesignStudyRequest r = cdr_request(0.005);  // minutes of work uncancelled
+  std::thread t([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    cancel = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const DesignStudyResult s = run_design_study(file("cdr"), r, &cancel);
+  t.join();
+  EXPECT_EQ(s.status, Status::cancelled);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+}
+
+}  // namespace
+}  // namespace contimo
