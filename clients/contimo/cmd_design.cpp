@@ -85,7 +85,7 @@ std::string volume_map_svg(const DesignStudyResult& r, const std::string& note) 
   double vmax = 0.0;
   for (const DesignPoint& d : r.designs) vmax = std::max(vmax, d.measure);
   std::ostringstream o;
-  o << svg_open(760, 560, "CDR workspace volume over alpha and L") << "<text x='20' y='42' font-size='12'>"
+  o << svg_open(780, 560, "CDR workspace volume over alpha and L") << "<text x='20' y='42' font-size='12'>"
     << svg::escape(note) << "</text>\n";
   svg::Panel p(o, {80, 70, 520, 420}, xs.front() - dx / 2, xs.back() + dx / 2, ys.front() - dy / 2, ys.back() + dy / 2);
   for (const DesignPoint& d : r.designs) {
@@ -95,9 +95,10 @@ std::string volume_map_svg(const DesignStudyResult& r, const std::string& note) 
   p.frame("volume [mm^3] (colour: 0 .. " + svg::num(vmax * 1e9) + ")", unit_label(r.names[0]), unit_label(r.names[1]));
   if (r.optimum >= 0) {
     const DesignPoint& best = r.designs[static_cast<std::size_t>(r.optimum)];
-    p.marker(shown(r.names[0], best.values[0]), shown(r.names[1], best.values[1]),
-             "optimum " + svg::num(shown(r.names[0], best.values[0])) + " deg, " +
-                 svg::num(shown(r.names[1], best.values[1])) + " mm: " + svg::num(best.measure * 1e9) + " mm^3");
+    p.marker(shown(r.names[0], best.values[0]), shown(r.names[1], best.values[1]), "");
+    o << "<text x='80' y='540' font-size='12' fill='#c00'>optimum (red dot): " << unit_label(r.names[0]) << " "
+      << svg::num(shown(r.names[0], best.values[0])) << ", " << unit_label(r.names[1]) << " "
+      << svg::num(shown(r.names[1], best.values[1])) << ": " << svg::num(best.measure * 1e9) << " mm^3</text>\n";
   }
   for (int k = 0; k <= 10; ++k)  // colour bar
     o << "<rect x='640' y='" << 470 - 40 * k << "' width='20' height='40' fill='" << svg::ramp(k / 10.0) << "'/>"
@@ -128,7 +129,10 @@ std::string best_curve_svg(const DesignStudyResult& r, std::size_t along, const 
     p.frame(r.robot == RobotType::cdr ? "largest volume [mm^3]" : "area [mm^2]", unit_label(r.names[along]), "");
     p.line(pts, "#1f5fbf");
     const auto top = std::max_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    p.marker(top->first, top->second, "max at " + svg::num(top->first) + ": " + svg::num(top->second));
+    p.marker(top->first, top->second, "");
+    o << "<text x='90' y='460' font-size='12' fill='#c00'>maximum (red dot) at " << unit_label(r.names[along]) << " "
+      << svg::num(top->first) << ": " << svg::num(top->second) << (r.robot == RobotType::cdr ? " mm^3" : " mm^2")
+      << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();
@@ -141,7 +145,7 @@ std::string contours_svg(const DesignStudyResult& r, const std::string& note) {
     for (const Eigen::Vector2d& b : d.boundary) span = std::max(span, b.cwiseAbs().maxCoeff());
   span *= 1.1e3;
   std::ostringstream o;
-  o << svg_open(720, 640, "planar translational workspace per r_base") << "<text x='20' y='42' font-size='12'>"
+  o << svg_open(900, 640, "planar translational workspace per r_base") << "<text x='20' y='42' font-size='12'>"
     << svg::escape(note) << "</text>\n";
   svg::Panel p(o, {80, 70, 500, 500}, -span, span, -span, span);
   p.frame("boundary (cell centres)", "x [mm]", "y [mm]");
@@ -204,6 +208,11 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
   d->add_option("--interference", o.interference,
                 "CDR: the interference checks of the robot file (tube clearance; structural ones if it turns them on)")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  d->add_option("--structural", o.structural,
+                "CDR: the structural interferences (solver/constrained/CDR-INTERFERENCE.md), overriding the robot file")
+      ->check(CLI::IsMember({"on", "off"}));
+  d->add_option("--box", o.box, "CDR: the design cuboid Omega_initial bounds the workspace, overriding the robot file")
+      ->check(CLI::IsMember({"on", "off"}));
   d->add_option("--hold", o.hold, "CDR, while L changes: keep the tube length D, or the translator length 2L + D")
       ->check(CLI::IsMember({"tube", "translator"}))->capture_default_str();
   d->add_option("--csv", o.csv, "Write the table of designs here");
@@ -215,7 +224,12 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
 
 int run_design(Backend& backend, const std::string& robot, const DesignOptions& o, bool json, bool local) {
   if (!local) throw std::runtime_error("design runs in this process: add --local");
-  const RobotDescription base = backend.describe(robot);
+  RobotDescription base = backend.describe(robot);
+  if (base.type == RobotType::cdr) {
+    CdrInterference& in = std::get<CdrParams>(base.params).interference;
+    if (!o.structural.empty()) in.structural = o.structural == "on";
+    if (!o.box.empty()) in.workspace_box = o.box == "on";
+  }
   DesignStudyRequest req;
   for (const std::string& s : o.sweeps) req.sweeps.push_back(parse_sweep(s));
   req.resolution = o.resolution.value_or(base.type == RobotType::cdr ? 0.01 : 0.002);

@@ -17,6 +17,7 @@ struct DesignOptions {
   double phi = 0.0;
   std::string interference = "on";   // on | off
   std::string hold = "tube";         // tube | translator
+  std::string structural, box;       // on | off; empty: as the robot file says
   std::string csv, svg_dir;
   int threads = 2;
 };

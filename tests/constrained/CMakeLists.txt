@@ -50,3 +50,11 @@ add_test(NAME cli.design_cdr_coarse COMMAND contimo --local design --robot cdr -
 set_tests_properties(cli.design_cdr_coarse PROPERTIES
   PASS_REGULAR_EXPRESSION "\"designs\":\\[\\{\"L\":0\\.05,\"alpha\":1\\.04719[0-9]*,\"volume\":[0-9.e-]+\\}.*\"optimum\":\\{\"L\""
   LABELS "constrained;cli")
+add_test(NAME cli.design_planar_coarse COMMAND contimo --local design --robot planar --sweep r_base=0.25:0.30:0.025
+         --resolution 0.005 --json)
+set_tests_properties(cli.design_planar_coarse PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"designs\":\\[\\{\"area\":0\\.0[0-9]+,\"r_base\":0\\.25\\}.*\"optimum\":\\{\"area\""
+  LABELS "constrained;cli")
+add_test(NAME cli.design_unknown_parameter COMMAND contimo --local design --robot cdr --sweep beta=1:2:1)
+set_tests_properties(cli.design_unknown_parameter PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown design parameter 'beta'" LABELS "constrained;cli")

@@ -117,7 +117,8 @@ TEST(CdrInterference, EveryCheckRefusesJustInsideItsLimitAndPassesJustOutside) {
   Vec3 lo, hi;
   cdr::workspace_box(p, lo, hi);
   const double lt = 2 * p.joint_length + p.tube_length;
-  EXPECT_NEAR(hi.z(), p.q_min * std::sin(p.inclination) - 0.5 * lt, 1e-15);
+  EXPECT_NEAR(hi.z(), p.q_min * std::sin(p.inclination) + 0.5 * lt, 1e-15);
+  EXPECT_NEAR(lo.z(), p.q_min * std::sin(p.inclination) - lt, 1e-15);  // a straight translator at q_min
   EXPECT_NEAR(hi.z() - lo.z(), 1.5 * lt, 1e-15);
   EXPECT_NEAR(hi.x(), lt, 1e-15);
   EXPECT_EQ(cdr::structural_interference(p, chains, q, w, Vec3(0, 0, hi.z() + 1e-4)).kind,

@@ -72,9 +72,10 @@ inline double segment_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, c
 }
 
 //! The cuboid Omega_initial of CDR paper §2.2: 2 L_trans x 2 L_trans wide, 1.5 L_trans tall, centred on the Z
-//! axis, its top 0.5 L_trans below the first slider at q_min; L_trans = 2 L + D.
+//! axis, its top 0.5 L_trans above the first slider at q_min (so its bottom is the lowest platform position, a
+//! straight translator at q_min); L_trans = 2 L + D.
 inline void workspace_box(const CdrParams& p, Vec3& lo, Vec3& hi) {
-  const double lt = 2 * p.joint_length + p.tube_length, top = p.q_min * std::sin(p.inclination) - 0.5 * lt;
+  const double lt = 2 * p.joint_length + p.tube_length, top = p.q_min * std::sin(p.inclination) + 0.5 * lt;
   lo = Vec3(-lt, -lt, top - 1.5 * lt);
   hi = Vec3(lt, lt, top);
 }

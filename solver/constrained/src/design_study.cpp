@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <thread>
 
@@ -54,7 +56,12 @@ std::vector<double> DesignSweep::values() const {
   if (!(std::isfinite(from) && std::isfinite(to) && step > 0.0) || to < from) return out;
   const double n = std::floor((to - from) / step + 1e-9);
   if (n > 100000) return out;
-  for (int k = 0; k <= static_cast<int>(n); ++k) out.push_back(from + k * step);
+  for (int k = 0; k <= static_cast<int>(n); ++k) {
+    // To 12 significant digits, so 0.04 + 20 * 0.001 is 0.06 and not 0.060000000000000005.
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", from + k * step);
+    out.push_back(std::strtod(buf, nullptr));
+  }
   return out;
 }
 
