@@ -57,9 +57,9 @@ std::vector<double> DesignSweep::values() const {
   const double n = std::floor((to - from) / step + 1e-9);
   if (n > 100000) return out;
   for (int k = 0; k <= static_cast<int>(n); ++k) {
-    // To 12 significant digits, so 0.04 + 20 * 0.001 is 0.06 and not 0.060000000000000005.
+    // To 15 significant digits, so 0.04 + 20 * 0.001 is 0.06 and not 0.060000000000000005.
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.12g", from + k * step);
+    std::snprintf(buf, sizeof buf, "%.15g", from + k * step);
     out.push_back(std::strtod(buf, nullptr));
   }
   return out;
