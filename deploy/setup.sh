@@ -47,6 +47,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools
   coinor-libipopt-dev liblapack-dev libblas-dev libgfortran-12-dev
   libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -206,8 +206,30 @@ static void print_status(const contimo_msgs_ServiceStatus* s) {
   }
   printf("],\"workers\":%d,\"queue_capacity\":%d,\"queue_depth\":%d,\"in_flight\":%d", (int)s->workers,
          (int)s->queue_capacity, (int)s->queue_depth, (int)s->in_flight);
-  printf(",\"received\":%llu,\"clients\":%d,\"shutting_down\":%s}\n", (unsigned long long)s->received,
-         (int)s->clients, s->shutting_down ? "true" : "false");
+  printf(",\"received\":%llu,\"clients\":%d,\"malformed\":%llu,\"shutting_down\":%s", (unsigned long long)s->received,
+         (int)s->clients, (unsigned long long)s->malformed, s->shutting_down ? "true" : "false");
+  /* Replies sent per operation and status, grouped by operation as `contimo status --json` prints them. */
+  fputs(",\"counts\":{", stdout);
+  int first_op = 1;
+  for (uint32_t i = 0; i < s->counts._length; ++i) {
+    const char* op = s->counts._buffer[i].op;
+    uint32_t seen = 0;
+    while (seen < i && strcmp(s->counts._buffer[seen].op, op) != 0) ++seen;
+    if (seen < i) continue; /* this operation was printed with its first entry */
+    if (!first_op) fputc(',', stdout);
+    first_op = 0;
+    json_key(stdout, op);
+    fputc('{', stdout);
+    for (uint32_t j = i, first = 1; j < s->counts._length; ++j) {
+      if (strcmp(s->counts._buffer[j].op, op) != 0) continue;
+      if (!first) fputc(',', stdout);
+      first = 0;
+      json_key(stdout, status_name(s->counts._buffer[j].status));
+      printf("%llu", (unsigned long long)s->counts._buffer[j].count);
+    }
+    fputc('}', stdout);
+  }
+  puts("}}");
 }
 
 /* Every daemon's last status sample (transient-local: they arrive on matching). Waits for the first until

@@ -3,6 +3,10 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
@@ -11,11 +15,47 @@ namespace contimo::wire {
 
 namespace fdds = eprosima::fastdds::dds;
 
+namespace {
+
+//! Whether a UDP port can be bound on every interface (taken on any address: no).
+bool udp_port_free(uint32_t port) {
+  if (port == 0 || port > 65535) return false;
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  const bool free = bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  close(fd);
+  return free;
+}
+
+//! The lowest participant id whose two unicast ports (discovery and user data) are free on this host, or -1.
+//! Fast DDS 2.9.1 numbers participants per process (every process's first is 0) and, when that id's port is
+//! taken, moves to the next free one but still announces the taken port too (service/FAST-DDS-NOTES.md,
+//! "Participant ids"); a Cyclone DDS peer that sends to that stale locator reaches whoever owns the port now.
+//! Choosing the id up front makes Fast DDS bind what it announces.
+int first_free_participant_id(const eprosima::fastrtps::rtps::PortParameters& p, uint32_t domain) {
+  constexpr int max_id = 120;  // Fast DDS's own limit of participants per domain and host
+  const uint32_t base = p.portBase + p.domainIDGain * domain;
+  for (int id = 0; id < max_id; ++id) {
+    const uint32_t step = p.participantIDGain * static_cast<uint32_t>(id);
+    if (udp_port_free(base + p.offsetd1 + step) && udp_port_free(base + p.offsetd3 + step)) return id;
+  }
+  return -1;
+}
+
+}  // namespace
+
 ParticipantEntities create_participant(const ParticipantOptions& options) {
   AppliedProfile profile = load_profile(options.profile);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos pqos = profile.qos;
   pqos.name(options.name);
+  if (pqos.wire_protocol().participant_id < 0)  // a profile's explicit id stands
+    pqos.wire_protocol().participant_id =
+        first_free_participant_id(pqos.wire_protocol().port, static_cast<uint32_t>(options.domain));
   ParticipantEntities e;
   e.participant = check_created(factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos,
                                                             options.listener, options.mask),

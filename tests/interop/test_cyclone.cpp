@@ -1,0 +1,135 @@
+// Vendor interop: contimo-cyclone, a C client on Eclipse Cyclone DDS with types idlc generated from the shipped
+// IDL, calls a real contimod over UDP on loopback. Its answers must equal `contimo --local --json` (the same
+// solver in the CLI's process) field by field, and it must read the daemon's status topic.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/daemon.hpp"
+
+namespace {
+
+using nlohmann::json;
+using contimo::test_support::CommandOutput;
+using contimo::test_support::Daemon;
+using contimo::test_support::run_command;
+
+std::string cyclone(int domain, const std::string& args) {
+  return std::string(CYCLONE_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --timeout 10 " + args;
+}
+std::string local(const std::string& args) { return std::string(CONTIMO_CLI_PATH) + " --local --json " + args; }
+
+json parse(const CommandOutput& o) {
+  json j = json::parse(o.out, nullptr, /*allow_exceptions=*/false);
+  EXPECT_FALSE(j.is_discarded()) << "not JSON: " << o.out;
+  return j;
+}
+
+// Every member the Cyclone client printed equals the local answer's member of that name (numbers as doubles,
+// exactly: both sides print enough digits to read back the same double). The solve time is measured, not answered.
+void expect_same(const json& cyclone_answer, const json& local_answer, const std::string& where = "") {
+  if (cyclone_answer.is_number()) {  // 0 printed by C is an integer where nlohmann prints 0.0: compare values
+    ASSERT_TRUE(local_answer.is_number()) << where;
+    EXPECT_EQ(cyclone_answer.get<double>(), local_answer.get<double>()) << where;
+    return;
+  }
+  ASSERT_EQ(cyclone_answer.type(), local_answer.type()) << where;
+  if (cyclone_answer.is_object()) {
+    for (const auto& [key, value] : cyclone_answer.items()) {
+      if (key == "solve_time_us") continue;
+      ASSERT_TRUE(local_answer.contains(key)) << where << "/" << key;
+      expect_same(value, local_answer.at(key), where + "/" + key);
+    }
+  } else if (cyclone_answer.is_array()) {
+    ASSERT_EQ(cyclone_answer.size(), local_answer.size()) << where;
+    for (std::size_t i = 0; i < cyclone_answer.size(); ++i)
+      expect_same(cyclone_answer[i], local_answer[i], where + "/" + std::to_string(i));
+  } else {
+    EXPECT_EQ(cyclone_answer, local_answer) << where;
+  }
+}
+
+// Runs one command both ways; both exit with `status`, and the answers are the same.
+void expect_equal_to_local(int domain, const std::string& args, int status) {
+  SCOPED_TRACE(args);
+  const CommandOutput c = run_command(cyclone(domain, args));
+  const CommandOutput l = run_command(local(args));
+  EXPECT_EQ(c.status, status) << c.out;
+  EXPECT_EQ(l.status, status) << l.out;
+  const json cj = parse(c);
+  EXPECT_FALSE(cj.empty());
+  expect_same(cj, parse(l));
+}
+
+class CycloneInterop : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(daemon_.answers()) << "contimod did not answer a Fast DDS client"; }
+  Daemon daemon_{contimo::test_support::feature_domain()};
+};
+
+TEST_F(CycloneInterop, PingIkFkAndPlanEqualTheLocalSolver) {
+  const int d = daemon_.domain();
+  const CommandOutput ping = run_command(cyclone(d, "ping"));
+  ASSERT_EQ(ping.status, 0) << "Cyclone DDS could not reach contimod";
+  EXPECT_EQ(parse(ping).value("status", ""), "ok");
+
+  expect_equal_to_local(d, "--robot cdr ik --position 0.075,0,-0.175", 0);
+  expect_equal_to_local(d, "--robot cdr ik --position 0.02,-0.03,-0.2", 0);
+  expect_equal_to_local(d, "--robot planar ik --pose 0.05,0,0.17453292519943295", 0);
+  expect_equal_to_local(d, "--robot cdr ik --position 1,0,0", 1);  // unreachable: status 1 both ways
+  expect_equal_to_local(d, "--robot cdr fk --actuation 0.3,0.32,0.31", 0);
+  expect_equal_to_local(d, "--robot planar fk --actuation 0.01,0,-0.01", 1);  // not converged, same iterations
+  expect_equal_to_local(d, std::string("--robot cdr plan --spec ") + INTEROP_SPEC, 0);
+}
+
+TEST_F(CycloneInterop, APlanSpecFromStandardInput) {
+  const std::string spec = INTEROP_SPEC;
+  const CommandOutput c = run_command("cat " + spec + " | " + cyclone(daemon_.domain(), "--robot cdr plan --spec -"));
+  const CommandOutput l = run_command(local("--robot cdr plan --spec " + spec));
+  ASSERT_EQ(c.status, 0);
+  const json cj = parse(c);
+  EXPECT_GT(cj.at("samples").size(), 10u);
+  expect_same(cj, parse(l));
+}
+
+TEST_F(CycloneInterop, ReadsTheStatusTopic) {
+  const int d = daemon_.domain();
+  ASSERT_EQ(run_command(cyclone(d, "--robot cdr ik --position 0.075,0,-0.175")).status, 0);
+  // The daemon publishes once a second; wait (bounded) for a sample that counts the Cyclone client's ik.
+  json s;
+  for (int i = 0; i < 40; ++i) {
+    const CommandOutput o = run_command(cyclone(d, "status"));
+    ASSERT_EQ(o.status, 0) << "no status sample over Cyclone DDS";
+    s = parse(o);
+    if (s.contains("counts") && s["counts"].contains("ik")) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(s.value("version", ""), CONTIMO_VERSION);
+  EXPECT_FALSE(s.value("instance_id", "").empty());
+  EXPECT_EQ(s.at("robots"), json::array({"cdr", "planar"}));
+  EXPECT_EQ(s["counts"]["ik"].value("ok", 0), 1) << s.dump();
+  EXPECT_EQ(s.value("malformed", -1), 0) << "the daemon failed to decode a Cyclone DDS sample";
+  // The same sample as the Fast DDS CLI reads.
+  const CommandOutput f = run_command(std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(d) + " status --json");
+  ASSERT_EQ(f.status, 0);
+  EXPECT_EQ(parse(f).value("instance_id", ""), s.value("instance_id", ""));
+}
+
+TEST(CycloneInteropNoDaemon, ExitStatusesForAMissingDaemonAndBadUsage) {
+  // No daemon on this domain (the pid-chosen one, nothing started): unavailable is 4.
+  const int d = contimo::test_support::feature_domain();
+  const CommandOutput o = run_command(std::string(CYCLONE_CLIENT_PATH) + " --domain " + std::to_string(d) +
+                                      " --timeout 0.3 ping 2>/dev/null");
+  EXPECT_EQ(o.status, 4);
+  EXPECT_EQ(run_command(std::string(CYCLONE_CLIENT_PATH) + " --robot cdr ik 2>/dev/null").status, 2);
+  EXPECT_EQ(run_command(std::string(CYCLONE_CLIENT_PATH) + " --no-such-flag ping 2>/dev/null").status, 2);
+  const CommandOutput v = run_command(std::string(CYCLONE_CLIENT_PATH) + " --version");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out, std::string("contimo-cyclone ") + CONTIMO_VERSION + "\n");
+}
+
+}  // namespace
