@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(contimo VERSION 0.1.0 LANGUAGES CXX)
+project(contimo VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -69,3 +69,6 @@ endif()
 
 install(DIRECTORY deploy/robots/ DESTINATION share/contimo/robots)
 install(DIRECTORY deploy/profiles/ DESTINATION share/contimo/profiles)
+if(NOT CONTIMO_FUZZ)
+  include(ContimoInstall)  # the SDK: libraries, headers, the IDL, find_package(contimo)
+endif()

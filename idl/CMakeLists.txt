@@ -22,7 +22,8 @@ add_custom_command(
 
 add_library(contimo_idl STATIC ${CONTIMO_GEN_SOURCES} guarded_types.cpp cdr_prescan.cpp)
 add_library(contimo::idl ALIAS contimo_idl)
-target_include_directories(contimo_idl PUBLIC ${CONTIMO_GEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(contimo_idl PUBLIC $<BUILD_INTERFACE:${CONTIMO_GEN_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/contimo_idl/generated>)
 target_link_libraries(contimo_idl PUBLIC fastcdr fastrtps)
 set_target_properties(contimo_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -35,7 +36,7 @@ add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire
                         wire/participant.cpp wire/plan_wire.cpp wire/kinetostatic_wire.cpp wire/enum_mirrors.cpp
                         wire/calibration_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
-target_include_directories(contimo_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wire/include)
+target_include_directories(contimo_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/wire/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps
                       PRIVATE nlohmann_json::nlohmann_json)  # calibration_wire.cpp parses the JSON goals
 if(CONTIMO_FUZZ)

@@ -8,6 +8,8 @@ if(CONTIMO_BUILD_SERVICE)
   add_subdirectory(wire)
   add_subdirectory(service)
   add_subdirectory(deploy)
+  add_subdirectory(package)  # the installed SDK from outside the tree
+  add_subdirectory(cli)      # exit statuses and --version of every program
   if(TARGET contimo-cyclone)
     add_subdirectory(interop)  # the Cyclone DDS client against contimod
   endif()

@@ -1,5 +1,6 @@
 // Registration of the calibration and accuracy commands, and what they share.
 #include "cmd_calibration.hpp"
+#include "contimo/exit_status.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -107,7 +108,7 @@ int run_calibration_command(const CalibrationCommands& c, const RobotChoice& rob
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 }
 

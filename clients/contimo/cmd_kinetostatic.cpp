@@ -1,4 +1,5 @@
 #include "cmd_kinetostatic.hpp"
+#include "contimo/exit_status.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -189,7 +190,7 @@ int run_if_kinetostatic(const KinetostaticCli& k, const KinetostaticRun& run) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 }
 

@@ -135,7 +135,7 @@ int run_status(const DdsOptions& options, bool json) {
   if (all.empty()) {
     std::cerr << "contimo: no contimod status on domain " << options.domain << " within " << options.timeout_s
               << " s\n";
-    return 1;
+    return exit_status::unavailable;
   }
   if (json) {
     nlohmann::json arr = nlohmann::json::array();
@@ -181,7 +181,7 @@ int run_ping(const DdsOptions& options, bool json) {
   else
     std::fprintf(stderr, "contimo: no answer from contimod on domain %d: %s\n", options.domain,
                  wire::to_string(r.code));
-  return r.ok() ? 0 : 1;
+  return r.ok() ? exit_status::ok : exit_status::unavailable;
 }
 
 }  // namespace contimo::cli

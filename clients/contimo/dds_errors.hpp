@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "contimo/exit_status.hpp"
 #include "contimo_client/client.hpp"
 
 namespace contimo::cli {
@@ -15,9 +16,9 @@ inline std::string strip_op(const std::string& message, const char* op) {
   return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
 }
 
-//! A service status (overloaded, deadline_exceeded, ...) as an error naming the daemon.
-inline std::runtime_error service_failure(const client::Result& r) {
-  return std::runtime_error(std::string("contimod: ") + wire::to_string(r.code) +
+//! A service status (overloaded, deadline_exceeded, timeout, ...) as an error naming the daemon (exit status 4).
+inline exit_status::ServiceUnavailable service_failure(const client::Result& r) {
+  return exit_status::ServiceUnavailable(std::string("contimod: ") + wire::to_string(r.code) +
                             (r.message.empty() ? "" : ": " + r.message));
 }
 

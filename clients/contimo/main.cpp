@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "contimo/exit_status.hpp"
 #include "backend.hpp"
 #include "fast_exit.hpp"
 #include "cmd_calibration.hpp"
@@ -87,6 +88,7 @@ int run(int argc, char** argv) {
                "Robots: 'cdr' (Continuum Delta Robot) and 'planar' (3-FbRR), or your own robot file."};
   app.require_subcommand(1);
   app.fallthrough();
+  app.set_version_flag("--version", "contimo " CONTIMO_VERSION);
   Options o;
   app.add_flag("--local", o.local, "Solve in this process instead of asking the contimod daemon");
   app.add_flag("--json", o.json, "Print one JSON object instead of lines for people");
@@ -145,7 +147,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
   }
 
 #ifdef CONTIMO_WITH_KINETOSTATIC
@@ -203,7 +205,7 @@ int run(int argc, char** argv) {
 #endif
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 
   try {
@@ -252,7 +254,7 @@ int run(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 }
 

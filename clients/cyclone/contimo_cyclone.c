@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "json_out.h"
 #include "session.h"
@@ -256,6 +257,23 @@ static int run_status(cc_session* s, dds_time_t deadline) {
   return printed ? EXIT_OK : EXIT_UNAVAILABLE;
 }
 
+/* The loopback configuration: installed beside the program (<prefix>/share/contimo/cyclone/, found from
+ * /proc/self/exe as the contimo programs find their profiles), else the source tree's. A file:// URI. */
+static void default_config(char* uri, size_t size) {
+  char exe[2048] = "";
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  char* slash = NULL;
+  if (n > 0) {
+    exe[n] = '\0';
+    if ((slash = strrchr(exe, '/'))) *slash = '\0'; /* <prefix>/bin */
+    if ((slash = strrchr(exe, '/'))) *slash = '\0'; /* <prefix> */
+  }
+  char installed[2200];
+  snprintf(installed, sizeof installed, "%s/share/contimo/cyclone/cyclone-loopback.xml", exe);
+  if (slash && access(installed, R_OK) == 0) snprintf(uri, size, "file://%s", installed);
+  else snprintf(uri, size, "%s", CONTIMO_CYCLONE_CONFIG);
+}
+
 static uint32_t domain_from_environment(void) {
   const char* d = getenv("CONTIMO_DOMAIN");
   if (!d || !*d) d = getenv("ROS_DOMAIN_ID");
@@ -325,7 +343,11 @@ int main(int argc, char** argv) {
   }
 
   /* Loopback only unless told otherwise, as every contimo program (deploy/profiles/loopback.xml). */
-  if (!getenv("CYCLONEDDS_URI")) setenv("CYCLONEDDS_URI", CONTIMO_CYCLONE_CONFIG, 1);
+  if (!getenv("CYCLONEDDS_URI")) {
+    char uri[2300];
+    default_config(uri, sizeof uri);
+    setenv("CYCLONEDDS_URI", uri, 1);
+  }
   const dds_time_t deadline = dds_time() + (dds_duration_t)(timeout_s * 1e9);
   cc_session s;
   if (cc_open(&s, domain) != 0) {

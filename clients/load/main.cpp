@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "contimo/exit_status.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/wire.hpp"  // the operations (--mix) by their wire names
@@ -156,7 +157,12 @@ int main(int argc, char** argv) {
   one_shot->prefix_command();
   one_shot->footer("After the options: contimo's arguments, e.g. `one-shot --runs 100 ping`\n"
                    "(default: ik --robot cdr --position 0.075,0,-0.175)");
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", "contimo-load " CONTIMO_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
+  }
   if (one_shot->parsed()) {
     shot.domain = o.domain;
     shot.duration_s = o.duration_s;
@@ -192,7 +198,7 @@ int main(int argc, char** argv) {
       if (!c->wait_for_service(client::Millis(10000))) throw std::runtime_error("contimod not found within 10 s");
   } catch (const std::exception& e) {
     std::cerr << "contimo-load: " << e.what() << "\n";
-    return 2;
+    return contimo::exit_status::unavailable;
   }
 
   client::CallOptions call;

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "contimo/exit_status.hpp"
 #include "contimo/robot_registry.hpp"
 #include "scheduler.hpp"
 #ifdef CONTIMO_WITH_DDS
@@ -29,7 +30,12 @@ int main(int argc, char** argv) {
   app.add_option("--robot-dir", robot_dir, "Directory of robot files (default: the shipped robots)");
   app.add_flag("--json", json, "Print the schedule as one JSON object");
   app.add_flag("--strict", strict, "Exit 1 when any job is refused (default: only when all are)");
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", "contimo-pick-and-place " CONTIMO_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
+  }
 
   try {
     std::ifstream in(jobs_file);
@@ -61,9 +67,10 @@ int main(int argc, char** argv) {
       if (!c.wait_for_service(call.timeout)) {
         std::ostringstream m;
         m << "no contimod on domain " << domain << " within " << timeout_s << " s (start it, or plan in process with --local)";
-        throw std::runtime_error(m.str());
+        throw exit_status::ServiceUnavailable(m.str());
       }
       const client::Result d = c.describe(list.robot, call);  // an unknown robot fails once, not per job
+      if (static_cast<int>(d.code) >= 100) throw exit_status::ServiceUnavailable("contimod: " + d.message);
       if (!d.ok()) throw std::runtime_error(d.message.rfind("describe: ", 0) == 0 ? d.message.substr(10) : d.message);
       s = pnp::schedule(list, pnp::dds_planner(c, call), in_flight);
 #else
@@ -76,6 +83,6 @@ int main(int argc, char** argv) {
     return failed ? 1 : 0;
   } catch (const std::exception& e) {
     std::cerr << "contimo-pick-and-place: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 3, or 4 when the daemon is unavailable
   }
 }

@@ -57,9 +57,16 @@ ParticipantEntities create_participant(const ParticipantOptions& options) {
     pqos.wire_protocol().participant_id =
         first_free_participant_id(pqos.wire_protocol().port, static_cast<uint32_t>(options.domain));
   ParticipantEntities e;
-  e.participant = check_created(factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos,
-                                                            options.listener, options.mask),
-                                "participant");
+  e.participant = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos, options.listener,
+                                              options.mask);
+  if (!e.participant && pqos.wire_protocol().participant_id >= 0 && profile.qos.wire_protocol().participant_id < 0) {
+    // The id is reserved by another participant of this process made without this function (free ports, but
+    // Fast DDS keeps ids per process): let Fast DDS choose, as before.
+    pqos.wire_protocol().participant_id = -1;
+    e.participant = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain), pqos,
+                                                options.listener, options.mask);
+  }
+  check_created(e.participant, "participant");
   e.profile = profile.describe();
   e.secure = profile.secure;
   if (profile.secure || options.require_security) {

@@ -7,6 +7,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "contimo/exit_status.hpp"
 #include "dds_service.hpp"
 #include "json_log.hpp"
 
@@ -88,7 +89,12 @@ int main(int argc, char** argv) {
       ->group("");  // hidden
   app.add_option("--test-solve-delay-us", test_delay_us, "Tests only: sleep this long in every solve")
       ->group("");  // hidden
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", "contimod " CONTIMO_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
+  }
 
   setup_logging(log_level, log_format);
   c.engine.default_deadline = std::chrono::microseconds(static_cast<int64_t>(deadline_ms * 1000.0));
@@ -112,7 +118,7 @@ int main(int argc, char** argv) {
     service->start();
   } catch (const std::exception& e) {
     spdlog::critical("cannot start: {}", e.what());
-    return 1;
+    return contimo::exit_status::robot;  // the robot directory (or the profile) could not be loaded
   }
   std::string robots;
   for (const auto& r : service->engine().robots()) robots += (robots.empty() ? "" : ",") + r;

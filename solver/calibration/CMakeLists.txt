@@ -23,7 +23,7 @@ target_include_directories(contimo_calibration
 # The models' internal headers (PlanarModel::joint_m, arc functions) are shared, not copied.
 # nlohmann_json is public: calibration_report.hpp hands out JSON.
 target_link_libraries(contimo_calibration PUBLIC contimo::solver contimo::trajectory nlohmann_json::nlohmann_json
-                      PRIVATE contimo_solver_internal Ceres::ceres)
+                      PRIVATE $<BUILD_INTERFACE:contimo_solver_internal> Ceres::ceres)
 set_target_properties(contimo_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_calibration)
 # Internal headers for the feature's own tests.

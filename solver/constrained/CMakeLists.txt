@@ -4,9 +4,10 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(contimo_workspace src/workspace.cpp src/workspace_output.cpp src/tube_clearance.cpp)
 add_library(contimo::workspace ALIAS contimo_workspace)
-target_include_directories(contimo_workspace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+target_include_directories(contimo_workspace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(contimo_workspace PUBLIC contimo::solver PRIVATE contimo_solver_internal)
+# The internal headers only while building (an installed static library names its private dependencies).
+target_link_libraries(contimo_workspace PUBLIC contimo::solver PRIVATE $<BUILD_INTERFACE:contimo_solver_internal>)
 set_target_properties(contimo_workspace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_workspace)
 find_package(Threads REQUIRED)
@@ -16,16 +17,17 @@ target_link_libraries(contimo_workspace PRIVATE Threads::Threads)
 # passes them to its worker processes and never solves in its own.
 add_library(contimo_constrained_types INTERFACE)
 add_library(contimo::constrained_types ALIAS contimo_constrained_types)
-target_include_directories(contimo_constrained_types INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(contimo_constrained_types INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                              $<INSTALL_INTERFACE:include>)
 target_link_libraries(contimo_constrained_types INTERFACE contimo::solver)
 
 add_library(contimo_constrained src/constrained_ik.cpp src/cdr_nlp.cpp src/planar_nlp.cpp src/ipopt_runner.cpp
                                src/ipopt_process.cpp)  # linked only by programs that call configure_ipopt_process()
 add_library(contimo::constrained ALIAS contimo_constrained)
-target_include_directories(contimo_constrained PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+target_include_directories(contimo_constrained PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
                                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(contimo_constrained PUBLIC contimo::solver contimo::workspace
-                                          PRIVATE contimo_solver_internal PkgConfig::IPOPT)
+                                          PRIVATE $<BUILD_INTERFACE:contimo_solver_internal> PkgConfig::IPOPT)
 set_target_properties(contimo_constrained PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_constrained)
 

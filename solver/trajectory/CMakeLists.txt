@@ -6,7 +6,8 @@ add_library(contimo_trajectory
   src/motion_spec_json.cpp
 )
 add_library(contimo::trajectory ALIAS contimo_trajectory)
-target_include_directories(contimo_trajectory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(contimo_trajectory PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:include>)
 target_link_libraries(contimo_trajectory PUBLIC contimo::solver PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(contimo_trajectory PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_trajectory)

@@ -24,7 +24,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--robot-dir" && i + 1 < argc) robot_dir = argv[++i];
     else if (a == "--allow-fault-injection") allow_faults = true;
-    else {
+    else if (a == "--version") {
+      std::cout << "contimo-ipopt-worker " CONTIMO_VERSION "\n";
+      return 0;
+    } else {
       std::cerr << "usage: contimo-ipopt-worker [--robot-dir DIR] [--allow-fault-injection]\n";
       return 2;
     }

@@ -1,0 +1,7 @@
+# Unix manners of every program: exit statuses and --version (README, "Exit statuses"). ~3 s, no daemon.
+add_test(NAME cli.exit_statuses
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_statuses.sh ${PROJECT_VERSION} $<TARGET_FILE:contimo>
+                 $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load> $<TARGET_FILE:contimo-pick-and-place>
+                 $<TARGET_FILE:contimo-ipopt-worker>)
+set_tests_properties(cli.exit_statuses PROPERTIES LABELS "cli;service" TIMEOUT 60
+                     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
