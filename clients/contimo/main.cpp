@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "backend.hpp"
 #include "fast_exit.hpp"
@@ -106,7 +107,8 @@ int run(int argc, char** argv) {
             return std::isfinite(t) && t >= 0.001 && t <= 86400.0 ? "" : "must be a number of seconds in 0.001..86400";
           },
           "SECONDS"));
-  app.add_option("--domain", dds.domain, "DDS domain id of the daemon")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain", dds.domain, "DDS domain id of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(environment::domain_variable());
   app.add_option("--profile", dds.profile, "Fast DDS XML profile (default: the loopback profile)");
 #endif
 

@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
@@ -134,7 +135,8 @@ int main(int argc, char** argv) {
   app.add_option("--robot", o.robot, "Robot for ik/fk/describe")->capture_default_str();
   app.add_option("--timeout-ms", o.timeout_ms, "A request with no reply by then is lost")->capture_default_str();
   app.add_option("--warmup", o.warmup, "Requests per client before measuring")->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", o.profile, "Fast DDS XML profile (default: the loopback profile)");
   app.add_option("--seed", o.seed, "Random seed of the inputs and the operation mix")->capture_default_str();
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");

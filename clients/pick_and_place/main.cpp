@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "contimo/robot_registry.hpp"
 #include "scheduler.hpp"
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--jobs", jobs_file, "Job list (JSON; see clients/pick_and_place/README.md)")->capture_default_str();
   app.add_option("--in-flight", in_flight, "Plans requested at once")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_flag("--local", local, "Plan in this process instead of asking the contimod daemon");
-  app.add_option("--domain", domain, "DDS domain of the daemon")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain", domain, "DDS domain of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(environment::domain_variable());
   app.add_option("--profile", profile, "Fast DDS XML profile (default: the loopback profile)");
   app.add_option("--timeout", timeout_s, "Seconds to wait for the daemon, and for each plan")->capture_default_str();
   app.add_option("--robot-dir", robot_dir, "Directory of robot files (default: the shipped robots)");

@@ -7,6 +7,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "dds_service.hpp"
 #include "json_log.hpp"
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   std::string log_level = "info", log_format = "text";
   double deadline_ms = 1000, idle_s = 300, test_delay_us = 0, job_ttl_s = 600;
   int stats_s = 10;
-  app.add_option("--domain", c.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain", c.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", c.profile,
                  "Fast DDS XML profile (default: the loopback profile; 'none': Fast DDS defaults)");
   app.add_option("--robot-dir", c.engine.robot_dir, "Directory of robot files (default: the shipped robots)");

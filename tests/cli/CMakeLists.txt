@@ -1,4 +1,5 @@
-# Unix manners of every program: exit statuses and --version (README, "Exit statuses"). ~3 s, no daemon.
+# Unix manners of every program: exit statuses, --version, the domain from the environment (README, "Exit
+# statuses"). ~6 s; one daemon on a feature-test domain (160..229).
 add_test(NAME cli.exit_statuses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_statuses.sh ${PROJECT_VERSION} $<TARGET_FILE:contimo>
                  $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load> $<TARGET_FILE:contimo-pick-and-place>

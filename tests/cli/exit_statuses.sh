@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The exit statuses every program shares (README, "Exit statuses"; solver/include/contimo/exit_status.hpp), and
-# --version on each. Needs no daemon: status 4 is checked against a domain where none runs.
+# The exit statuses every program shares (README, "Exit statuses"; solver/include/contimo/exit_status.hpp),
+# --version on each, and the domain from the environment (contimo/environment.hpp; flags win). Status 4 is checked
+# against a domain where no daemon runs; the environment against a daemon started here.
 #   exit_statuses.sh VERSION CONTIMO CONTIMOD CONTIMO_LOAD CONTIMO_PICK_AND_PLACE CONTIMO_IPOPT_WORKER
 set -uo pipefail
 version=$1 contimo=$2 contimod=$3 load=$4 pnp=$5 worker=$6
 failures=0
+unset CONTIMO_DOMAIN ROS_DOMAIN_ID
 # A domain where no daemon runs: 160..229, chosen by pid as the feature tests do (none is started here).
 domain=$((160 + $$ % 70))
 # expect STATUS COMMAND...: runs it (output to the log only) and compares its exit status.
@@ -50,6 +52,19 @@ expect 4 "$contimo" --domain "$domain" --timeout 0.3 status
 expect 4 "$contimo" --domain "$domain" --timeout 0.3 ik --robot cdr --position 0.075,0,-0.175
 expect 4 "$contimo" --domain "$domain" --timeout 0.3 plan --robot cdr --line 0,0,-0.2:0.05,0,-0.2
 expect 4 "$pnp" --domain "$domain" --timeout 0.3
+
+# The domain from the environment: CONTIMO_DOMAIN, else ROS_DOMAIN_ID; --domain wins over both.
+other=$((domain < 229 ? domain + 1 : 160))
+CONTIMO_DOMAIN=$domain "$contimod" --log-level warn --stats-s 0 >/dev/null 2>&1 &
+daemon=$!
+expect 0 env ROS_DOMAIN_ID="$domain" "$contimo" --timeout 10 ping
+expect 0 env CONTIMO_DOMAIN="$domain" ROS_DOMAIN_ID="$other" "$contimo" --timeout 10 ping
+expect 0 env CONTIMO_DOMAIN="$other" "$contimo" --domain "$domain" --timeout 10 ping
+expect 0 env CONTIMO_DOMAIN="$domain" "$pnp" --timeout 10
+expect 4 env CONTIMO_DOMAIN="$other" "$contimo" --timeout 0.3 ping
+expect 2 env CONTIMO_DOMAIN=999 "$contimo" ping
+kill -TERM "$daemon"
+wait "$daemon" || { echo "FAIL: contimod exited $? after SIGTERM"; failures=$((failures + 1)); }
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures exit status checks failed"
