@@ -5,6 +5,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "contimo/environment.hpp"
+#include "contimo/exit_status.hpp"
 #include "backend.hpp"
 #include "fast_exit.hpp"
 #include "cmd_calibration.hpp"
@@ -88,6 +90,7 @@ int run(int argc, char** argv) {
                "Robots: 'cdr' (Continuum Delta Robot) and 'planar' (3-FbRR), or your own robot file."};
   app.require_subcommand(1);
   app.fallthrough();
+  app.set_version_flag("--version", "contimo " CONTIMO_VERSION);
   Options o;
   app.add_flag("--local", o.local, "Solve in this process instead of asking the contimod daemon");
   app.add_flag("--json", o.json, "Print one JSON object instead of lines for people");
@@ -105,7 +108,8 @@ int run(int argc, char** argv) {
             return std::isfinite(t) && t >= 0.001 && t <= 86400.0 ? "" : "must be a number of seconds in 0.001..86400";
           },
           "SECONDS"));
-  app.add_option("--domain", dds.domain, "DDS domain id of the daemon")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain", dds.domain, "DDS domain id of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(environment::domain_variable());
   app.add_option("--profile", dds.profile, "Fast DDS XML profile (default: the loopback profile)");
 #endif
 
@@ -148,7 +152,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
   }
 
 #ifdef CONTIMO_WITH_KINETOSTATIC
@@ -206,7 +210,7 @@ int run(int argc, char** argv) {
 #endif
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 
   try {
@@ -256,7 +260,7 @@ int run(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "contimo: " << e.what() << "\n";
-    return 3;
+    return exit_status::of(e);  // 4 when the daemon is unavailable
   }
 }
 

@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "contimo/constrained_ik.hpp"
+#include "contimo/environment.hpp"
+#include "contimo/exit_status.hpp"
 #include "contimo/ipopt_process.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
@@ -177,7 +179,8 @@ int main(int argc, char** argv) {
   app.add_option("--robot", o.robot, "Robot for ik/fk/describe")->capture_default_str();
   app.add_option("--timeout-ms", o.timeout_ms, "A request with no reply by then is lost")->capture_default_str();
   app.add_option("--warmup", o.warmup, "Requests per client before measuring")->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", o.profile, "Fast DDS XML profile (default: the loopback profile)");
   app.add_option("--seed", o.seed, "Random seed of the inputs and the operation mix")->capture_default_str();
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
@@ -203,7 +206,12 @@ int main(int argc, char** argv) {
   one_shot->prefix_command();
   one_shot->footer("After the options: contimo's arguments, e.g. `one-shot --runs 100 ping`\n"
                    "(default: ik --robot cdr --position 0.075,0,-0.175)");
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", "contimo-load " CONTIMO_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
+  }
   if (one_shot->parsed()) {
     shot.domain = o.domain;
     shot.duration_s = o.duration_s;
@@ -229,7 +237,7 @@ int main(int argc, char** argv) {
   }
   if (o.in_process && o.clients != 1) {
     std::cerr << "contimo-load: --in-process needs --clients 1 (Ipopt is not thread-safe)\n";
-    return 2;
+    return contimo::exit_status::usage;
   }
   std::vector<double> cumulative;
   double total_w = 0;
@@ -243,7 +251,7 @@ int main(int argc, char** argv) {
       if (!c->wait_for_service(client::Millis(10000))) throw std::runtime_error("contimod not found within 10 s");
   } catch (const std::exception& e) {
     std::cerr << "contimo-load: " << e.what() << "\n";
-    return 2;
+    return contimo::exit_status::unavailable;
   }
 
   client::CallOptions call;

@@ -7,6 +7,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "contimo/environment.hpp"
+#include "contimo/exit_status.hpp"
 #include "dds_service.hpp"
 #include "json_log.hpp"
 
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
   std::string log_level = "info", log_format = "text";
   double deadline_ms = 1000, idle_s = 300, test_delay_us = 0, job_ttl_s = 600;
   int stats_s = 10;
-  app.add_option("--domain", c.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  app.add_option("--domain", c.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", c.profile,
                  "Fast DDS XML profile (default: the loopback profile; 'none': Fast DDS defaults)");
   app.add_option("--robot-dir", c.engine.robot_dir, "Directory of robot files (default: the shipped robots)");
@@ -88,7 +91,12 @@ int main(int argc, char** argv) {
       ->group("");  // hidden
   app.add_option("--test-solve-delay-us", test_delay_us, "Tests only: sleep this long in every solve")
       ->group("");  // hidden
-  CLI11_PARSE(app, argc, argv);
+  app.set_version_flag("--version", "contimod " CONTIMO_VERSION);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
+  }
 
   setup_logging(log_level, log_format);
   c.engine.default_deadline = std::chrono::microseconds(static_cast<int64_t>(deadline_ms * 1000.0));
@@ -112,7 +120,7 @@ int main(int argc, char** argv) {
     service->start();
   } catch (const std::exception& e) {
     spdlog::critical("cannot start: {}", e.what());
-    return 1;
+    return contimo::exit_status::robot;  // the robot directory (or the profile) could not be loaded
   }
   std::string robots;
   for (const auto& r : service->engine().robots()) robots += (robots.empty() ? "" : ",") + r;
