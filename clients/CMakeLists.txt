@@ -1,7 +1,17 @@
+add_subdirectory(common)  # the JSON both contimo and contimo-gateway print
 add_subdirectory(contimo)
 add_subdirectory(pick_and_place)
 if(CONTIMO_BUILD_SERVICE)
   # The DDS client library (on the protocol library in idl/, never on service/) and the load tool.
   add_subdirectory(lib)
   add_subdirectory(load)
+  # contimo-gateway: HTTP API, metrics and the live page, on cpp-httplib (Debian libcpp-httplib-dev: the header
+  # and a shared library, found by pkg-config).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CPPHTTPLIB IMPORTED_TARGET GLOBAL cpp-httplib)
+  if(CPPHTTPLIB_FOUND)
+    add_subdirectory(gateway)
+  else()
+    message(WARNING "cpp-httplib not found (Debian: libcpp-httplib-dev, deploy/setup.sh installs it): no contimo-gateway")
+  endif()
 endif()

@@ -51,6 +51,7 @@ packages=(
   libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   procps iproute2 ccache
+  libcpp-httplib-dev prometheus  # contimo-gateway's HTTP server; promtool checks its /metrics
 )
 # Fuzzing only (deploy/fuzz.sh): libFuzzer ships with clang's runtime libraries, which the GCC build never needs;
 # kept off the main list so a plain set-up does not pull in a second compiler.

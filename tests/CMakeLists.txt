@@ -8,6 +8,9 @@ if(CONTIMO_BUILD_SERVICE)
   add_subdirectory(wire)
   add_subdirectory(service)
   add_subdirectory(deploy)
+  if(TARGET contimo-gateway)
+    add_subdirectory(gateway)  # contimo-gateway over HTTP
+  endif()
 endif()
 # One test folder per feature library (CONTIMO_SKIP_FEATURES leaves one out on purpose).
 foreach(dir trajectory kinetostatic constrained calibration)

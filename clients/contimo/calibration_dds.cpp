@@ -6,7 +6,7 @@
 
 #include "contimo_client/calibration.hpp"
 #include "contimo_wire/job_wire.hpp"
-#include "dds_errors.hpp"
+#include "contimo_cli/dds_errors.hpp"
 
 namespace contimo::cli {
 namespace {

@@ -77,24 +77,7 @@ MotionSpec build_spec(const PlanOptions& o) {
   return spec;
 }
 
-void print_json(const std::string& robot, const Trajectory& t) {
-  nlohmann::json j;
-  j["robot"] = robot;
-  j["command"] = "plan";
-  j["status"] = to_string(t.status);
-  j["message"] = t.message;
-  j["duration"] = t.duration;
-  j["length"] = t.length;
-  if (t.failure != CheckKind::none)
-    j["failure"] = {{"kind", to_string(t.failure)}, {"sample", t.failed_sample}, {"time", t.failed_time}, {"pose", json_vec(t.failed_pose)}};
-  nlohmann::json samples = nlohmann::json::array();
-  for (const auto& s : t.samples)
-    samples.push_back({{"t", s.t}, {"segment", s.segment}, {"s", s.s}, {"v", s.v}, {"a", s.a}, {"pose", json_vec(s.pose)},
-                       {"actuation", json_vec(s.actuation)}, {"actuation_velocity", json_vec(s.actuation_velocity)},
-                       {"bending_angle", json_vec(s.bending_angle)}, {"singularity", s.singularity}});
-  j["samples"] = samples;
-  std::cout << j.dump() << std::endl;
-}
+void print_json(const std::string& robot, const Trajectory& t) { std::cout << trajectory_object(robot, t).dump() << std::endl; }
 
 void print_csv(const Trajectory& t) {
   std::cout << "t,segment,s,v,a,pose0,pose1,pose2,q1,q2,q3,dq1,dq2,dq3,theta1,theta2,theta3,singularity\n";

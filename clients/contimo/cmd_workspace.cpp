@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "contimo/workspace.hpp"
+#include "contimo_cli/json_output.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -72,7 +73,6 @@ int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOpt
   req.threads = o.threads;
   std::vector<bool> modes{o.interference != "off"};
   if (o.interference == "both") modes = {true, false};
-  nlohmann::json report = {{"robot", model->name()}, {"command", "workspace"}, {"resolution_m", req.resolution}};
   std::vector<WorkspaceResult> results;
   for (bool inter : modes) {
     req.interference = inter;
@@ -87,26 +87,12 @@ int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOpt
     results.push_back(std::move(w));
   }
   const WorkspaceResult& w = results.front();
+  nlohmann::json report = workspace_object(model->name(), cdr, req.resolution, results);
   if (!o.out.empty()) {
     write_file(o.out, workspace_csv(w));
     write_file(svg_path(o.out), workspace_svg(w));
     report["csv"] = o.out;
     report["svg"] = svg_path(o.out);
-  }
-  if (cdr) {
-    nlohmann::json runs = nlohmann::json::array();
-    for (const WorkspaceResult& r : results)
-      runs.push_back({{"interference", r.interference}, {"cells", r.count}, {"volume_mm3", r.measure * 1e9},
-                      {"ratio_to_seed", r.measure * 1e9 / kPaperVolumeMm3},
-                      {"rejected_by_interference", r.rejected_by_interference}, {"elapsed_s", r.elapsed_s}});
-    report["runs"] = runs;
-    report["seed_volume_mm3"] = kPaperVolumeMm3;
-  } else {
-    report["phi_rad"] = w.phi;
-    report["area_mm2"] = w.measure * 1e6;
-    report["cells"] = w.count;
-    report["boundary_points"] = w.boundary().size();
-    report["elapsed_s"] = w.elapsed_s;
   }
   if (json) {
     std::cout << report.dump() << std::endl;

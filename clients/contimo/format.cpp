@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "contimo/actuation_function.hpp"
@@ -11,7 +10,6 @@
 namespace contimo::cli {
 namespace {
 
-using nlohmann::json;
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 bool uniform(const PlanarParams& p, double PlanarChain::*f) {
@@ -72,44 +70,6 @@ std::string calibration_text(const CalibrationRecord& c) {
 
 
 }  // namespace
-
-std::string solution_json(const std::string& robot, const std::string& command, const Solution& s,
-                          double solve_time_us, const std::optional<Vec3>& backlash) {
-  json j;
-  j["robot"] = robot;
-  j["command"] = command;
-  j["status"] = to_string(s.status);
-  j["message"] = s.message;
-  const bool cdr = s.robot == RobotType::cdr;
-  j[cdr ? "position" : "pose"] = json_vec(s.pose);
-  j["actuation"] = json_vec(s.actuation);
-  j["bending_angle"] = json_vec(s.bending_angle);
-  if (cdr) {
-    j["bending_plane"] = json_vec(s.bending_plane);
-  } else {
-    j["curvature"] = json_vec(s.curvature);
-    j["passive_angles"] = s.passive_angles;
-  }
-  j["jacobian"] = json_mat(s.jacobian);
-  j["singularity"] = {{"inverse_condition_a", s.singularity.inverse_condition_a},
-                      {"min_b", s.singularity.min_b},
-                      {"det_a_sign", s.singularity.det_a_sign},
-                      {"det_b_sign", s.singularity.det_b_sign},
-                      {"near_singular", s.singularity.near_singular}};
-  if (s.limit.kind != LimitKind::none)
-    j["limit"] = {{"kind", to_string(s.limit.kind)}, {"chain", s.limit.chain + 1}, {"value", s.limit.value},
-                  {"lower", s.limit.lower},          {"upper", s.limit.upper}};
-  j["roots_per_chain"] = s.roots_per_chain;
-  j["seed_source"] = to_string(s.seed_source);
-  j["iterations"] = s.iterations;
-  j["residual"] = s.residual;
-  j["solve_time_us"] = solve_time_us;
-  if (backlash) {
-    j["backlash_error"] = backlash->head<2>().norm();
-    j["backlash_error_pose"] = json_vec(*backlash);
-  }
-  return j.dump();
-}
 
 std::string solution_text(const std::string& robot, const std::string& command, const Solution& s,
                           double solve_time_us) {

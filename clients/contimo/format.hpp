@@ -1,5 +1,5 @@
 #pragma once
-// How `contimo` prints a solution: one JSON object, or lines for people. Shared by local and daemon modes
+// How `contimo` prints a solution for people (the JSON object: contimo_cli/json_output.hpp). Shared by local and daemon modes
 // so both print the same thing.
 
 #include <optional>
@@ -7,13 +7,10 @@
 
 #include "contimo/robot_description.hpp"
 #include "contimo/types.hpp"
+#include "contimo_cli/json_output.hpp"  // solution_json: the JSON object of a result
 
 namespace contimo::cli {
 
-//! The JSON object of a result (keys documented in the README); `backlash` (dx, dy, dphi) adds
-//! `backlash_error` [m] and `backlash_error_pose`.
-std::string solution_json(const std::string& robot, const std::string& command, const Solution& s,
-                          double solve_time_us, const std::optional<Vec3>& backlash = std::nullopt);
 //! Lines for a person: SI values, angles also in degrees.
 std::string solution_text(const std::string& robot, const std::string& command, const Solution& s,
                           double solve_time_us);

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "contimo_client/client.hpp"
-#include "dds_errors.hpp"
+#include "contimo_cli/dds_errors.hpp"
 
 namespace contimo::cli {
 namespace {

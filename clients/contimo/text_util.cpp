@@ -38,9 +38,4 @@ std::string row(const Vec3& v, const char* format, double scale) {
   return out;
 }
 
-nlohmann::json json_vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-nlohmann::json json_mat(const Mat3& m) {
-  return nlohmann::json::array({json_vec(m.row(0)), json_vec(m.row(1)), json_vec(m.row(2))});
-}
-
 }  // namespace contimo::cli

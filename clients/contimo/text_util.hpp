@@ -1,10 +1,10 @@
 #pragma once
 // Small pieces every contimo command shares: parsing "a,b,c" options and printing numbers and vectors.
 
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "contimo/types.hpp"
+#include "contimo_cli/json_output.hpp"  // json_vec, json_mat
 
 namespace contimo::cli {
 
@@ -14,7 +14,5 @@ Vec3 parse_triple(const std::string& option, const std::string& text);
 std::string fmt(const char* format, double v);
 //! Three numbers formatted alike, two spaces apart, each multiplied by `scale` (e.g. rad -> deg).
 std::string row(const Vec3& v, const char* format, double scale = 1.0);
-nlohmann::json json_vec(const Vec3& v);
-nlohmann::json json_mat(const Mat3& m);  //!< rows
 
 }  // namespace contimo::cli

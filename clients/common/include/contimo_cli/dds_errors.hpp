@@ -1,5 +1,5 @@
 #pragma once
-// How the DDS backends (constant curvature: dds_backend.cpp, kinetostatic: kinetostatic_dds.cpp) turn a
+// How the DDS clients (contimo's backends: dds_backend.cpp, kinetostatic_dds.cpp; contimo-gateway) turn a
 // contimod answer into the error the local backend would have thrown, so both say failures the same way.
 
 #include <stdexcept>

@@ -1,0 +1,64 @@
+#include "job_table.hpp"
+
+namespace contimo::gateway {
+
+namespace {
+bool terminal(client::JobState s) {
+  return s == client::JobState::completed || s == client::JobState::cancelled || s == client::JobState::failed;
+}
+}  // namespace
+
+void JobTable::started(const Entry& e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_[e.job_id] = e;
+  while (entries_.size() > kMaxEntries) {
+    auto victim = entries_.begin();  // the oldest finished job, else the oldest
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+      if (terminal(it->second.info.state)) {
+        victim = it;
+        break;
+      }
+    entries_.erase(victim);
+  }
+}
+
+void JobTable::update(const client::JobInfo& info) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = entries_.find(info.job_id);
+  if (it == entries_.end()) return;
+  // Feedback and results may cross: a terminal state is never replaced by an earlier running one.
+  if (terminal(it->second.info.state) && !terminal(info.state)) return;
+  it->second.info = info;
+}
+
+void JobTable::cancel_requested(uint64_t id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = entries_.find(id); it != entries_.end()) it->second.cancel_requested = true;
+}
+
+std::optional<JobTable::Entry> JobTable::find(uint64_t id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = entries_.find(id);
+  if (it == entries_.end()) return std::nullopt;
+  return it->second;
+}
+
+nlohmann::json JobTable::to_json(const Entry& e) {
+  return {{"job_id", e.job_id},
+          {"kind", e.kind},
+          {"robot", e.robot},
+          {"state", wire::to_string(e.info.state)},
+          {"progress", e.info.progress},
+          {"elapsed_s", e.info.elapsed_s},
+          {"cancel_requested", e.cancel_requested},
+          {"started_unix_s", std::chrono::duration<double>(e.started.time_since_epoch()).count()}};
+}
+
+nlohmann::json JobTable::json() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  nlohmann::json out = nlohmann::json::array();
+  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) out.push_back(to_json(it->second));
+  return out;
+}
+
+}  // namespace contimo::gateway
