@@ -53,6 +53,11 @@ packages=(
   procps iproute2 ccache
   libcpp-httplib-dev prometheus  # contimo-gateway's HTTP server; promtool checks its /metrics
 )
+# The browser test (tests/browser, label browser, part of `test`): Debian's Chromium, and Node.js with npm for
+# puppeteer-core (installed by the test itself with `npm ci` from its committed lock file). A Node.js installed
+# otherwise, with its own npm, is used as it is (Debian's npm package would fight it).
+packages+=(chromium)
+{ command -v node && command -v npm; } >/dev/null 2>&1 || packages+=(nodejs npm)
 # Fuzzing only (deploy/fuzz.sh): libFuzzer ships with clang's runtime libraries, which the GCC build never needs;
 # kept off the main list so a plain set-up does not pull in a second compiler.
 if [ "$fuzz" = 1 ]; then

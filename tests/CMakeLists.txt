@@ -10,6 +10,7 @@ if(CONTIMO_BUILD_SERVICE)
   add_subdirectory(deploy)
   if(TARGET contimo-gateway)
     add_subdirectory(gateway)  # contimo-gateway over HTTP
+    add_subdirectory(browser)  # and its page in a headless Chromium
   endif()
 endif()
 # One test folder per feature library (CONTIMO_SKIP_FEATURES leaves one out on purpose).

@@ -26,7 +26,7 @@ uint64_t job_id_of(const httplib::Request& req) {
 
 //! The job's JSON: its table entry when this gateway started it, else what the reply says.
 json job_json(const std::optional<JobTable::Entry>& entry, const client::JobInfo& info) {
-  if (!entry) return {{"job_id", info.job_id}, {"state", wire::to_string(info.state)}, {"progress", info.progress},
+  if (!entry) return {{"job_id", std::to_string(info.job_id)}, {"state", wire::to_string(info.state)}, {"progress", info.progress},
                       {"elapsed_s", info.elapsed_s}};
   JobTable::Entry e = *entry;
   e.info = info;

@@ -1,5 +1,8 @@
 #include "job_table.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace contimo::gateway {
 
 namespace {
@@ -10,14 +13,15 @@ bool terminal(client::JobState s) {
 
 void JobTable::started(const Entry& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  entries_[e.job_id] = e;
+  Entry& added = entries_[e.job_id] = e;
+  added.order = ++next_order_;
   while (entries_.size() > kMaxEntries) {
-    auto victim = entries_.begin();  // the oldest finished job, else the oldest
-    for (auto it = entries_.begin(); it != entries_.end(); ++it)
-      if (terminal(it->second.info.state)) {
-        victim = it;
-        break;
-      }
+    auto victim = entries_.end();  // the oldest finished job, else the oldest
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      const bool older = victim == entries_.end() || it->second.order < victim->second.order;
+      const bool better = victim == entries_.end() || terminal(it->second.info.state) > terminal(victim->second.info.state);
+      if (better || (terminal(it->second.info.state) == terminal(victim->second.info.state) && older)) victim = it;
+    }
     entries_.erase(victim);
   }
 }
@@ -44,7 +48,8 @@ std::optional<JobTable::Entry> JobTable::find(uint64_t id) const {
 }
 
 nlohmann::json JobTable::to_json(const Entry& e) {
-  return {{"job_id", e.job_id},
+  // The id as a decimal string: ids are 64-bit, past the integers JavaScript's numbers hold exactly.
+  return {{"job_id", std::to_string(e.job_id)},
           {"kind", e.kind},
           {"robot", e.robot},
           {"state", wire::to_string(e.info.state)},
@@ -56,8 +61,11 @@ nlohmann::json JobTable::to_json(const Entry& e) {
 
 nlohmann::json JobTable::json() const {
   std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<const Entry*> sorted;
+  for (const auto& [id, e] : entries_) sorted.push_back(&e);
+  std::sort(sorted.begin(), sorted.end(), [](const Entry* a, const Entry* b) { return a->order > b->order; });
   nlohmann::json out = nlohmann::json::array();
-  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) out.push_back(to_json(it->second));
+  for (const Entry* e : sorted) out.push_back(to_json(*e));
   return out;
 }
 

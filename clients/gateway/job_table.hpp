@@ -27,6 +27,7 @@ class JobTable {
     bool cancel_requested = false;
     double resolution = 0.0;  //!< workspace jobs
     std::chrono::system_clock::time_point started;
+    uint64_t order = 0;  //!< set by started(): ids are random, this orders the list
   };
 
   void started(const Entry& e);
@@ -42,6 +43,7 @@ class JobTable {
  private:
   mutable std::mutex mutex_;
   std::map<uint64_t, Entry> entries_;
+  uint64_t next_order_ = 0;
 };
 
 }  // namespace contimo::gateway

@@ -199,10 +199,10 @@ TEST_F(GatewayE2E, WorkspaceJobCompletesAndAnotherIsCancelled) {
   auto start = post("/v1/jobs", {{"robot", "planar"}, {"resolution", 0.004}});
   ASSERT_TRUE(start);
   ASSERT_EQ(start->status, 202) << start->body;
-  const uint64_t id = body_of(start)["job_id"];
+  const std::string id = body_of(start)["job_id"];  // a decimal string (64-bit ids)
   json done;
   for (int i = 0; i < 300; ++i) {
-    done = body_of(http_->Get(("/v1/jobs/" + std::to_string(id)).c_str()));
+    done = body_of(http_->Get(("/v1/jobs/" + id).c_str()));
     if (done.value("state", "") != "running" && done.value("state", "") != "queued") break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -212,7 +212,7 @@ TEST_F(GatewayE2E, WorkspaceJobCompletesAndAnotherIsCancelled) {
   json got = done["result"];
   for (json* j : {&want, &got}) j->erase("elapsed_s");
   EXPECT_EQ(got, want);
-  auto svg = http_->Get(("/v1/jobs/" + std::to_string(id) + "?svg=1").c_str());
+  auto svg = http_->Get(("/v1/jobs/" + id + "?svg=1").c_str());
   ASSERT_TRUE(svg);
   EXPECT_NE(body_of(svg).value("svg", "").find("<svg"), std::string::npos);
 
@@ -220,7 +220,7 @@ TEST_F(GatewayE2E, WorkspaceJobCompletesAndAnotherIsCancelled) {
   auto slow = post("/v1/jobs", {{"robot", "cdr"}, {"resolution", 0.0045}});
   ASSERT_TRUE(slow);
   ASSERT_EQ(slow->status, 202) << slow->body;
-  const std::string path = "/v1/jobs/" + std::to_string(body_of(slow)["job_id"].get<uint64_t>());
+  const std::string path = "/v1/jobs/" + body_of(slow)["job_id"].get<std::string>();
   auto cancel = http_->Delete(path.c_str());
   ASSERT_TRUE(cancel);
   EXPECT_EQ(cancel->status, 200) << cancel->body;

@@ -34,12 +34,15 @@ function onLive(ev) {
   $('#conn').className = 'pill ' + (ev.ready ? 'ok' : 'down');
   if (d) {
     $('#daemon').textContent = `contimod ${d.instance_id} (version ${d.version}), up ${d.uptime_s.toFixed(0)} s, domain ${ev.domain}`;
+    // Rates between two status samples, timed by the daemon's uptime (an event may repeat the last sample).
     const totals = opTotals(d), prev = state.last;
-    const rates = {};
-    if (prev && prev.instance === d.instance_id && now > prev.time)
-      for (const [op, n] of Object.entries(totals)) rates[op] = Math.max(0, n - (prev.totals[op] || 0)) / (now - prev.time);
-    state.last = { time: now, totals, instance: d.instance_id };
-    state.history.push({ t: now, rates, latency: d.latency_us });
+    if (!prev || prev.instance !== d.instance_id || d.uptime_s - prev.uptime > 0.5) {
+      const rates = {};
+      if (prev && prev.instance === d.instance_id)
+        for (const [op, n] of Object.entries(totals)) rates[op] = Math.max(0, n - (prev.totals[op] || 0)) / (d.uptime_s - prev.uptime);
+      state.last = { time: now, uptime: d.uptime_s, totals, instance: d.instance_id };
+      state.history.push({ t: now, rates, latency: d.latency_us });
+    }
     while (state.history.length && state.history[0].t < now - WINDOW_S) state.history.shift();
     tiles(d);
   } else {
