@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's run command: start contimod on a private DDS domain (loopback profile), ask it a few
-# questions with `contimo` (ik, fk, under load, constrained, a workspace job, planned trajectories), run the pick-and-place scheduler against it, then
-# stop it with SIGTERM and check that it exits 0.
+# questions with `contimo` (ik, fk, under load, constrained, a workspace job, planned trajectories), run the pick-and-place scheduler against it,
+# ask it once over HTTP through contimo-gateway, then stop both with SIGTERM and check that they exit 0.
 # Usage: deploy/run-demo.sh [BUILD_DIR]   (default ./build)
 set -euo pipefail
 build=${1:-./build}
@@ -9,6 +9,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 contimod=$build/service/contimod
 contimo=$build/clients/contimo/contimo
 pnp=$build/clients/pick_and_place/contimo-pick-and-place
+gateway=$build/clients/gateway/contimo-gateway
 jobs=$here/../clients/pick_and_place/jobs.example.json
 for exe in "$contimod" "$contimo" "$pnp"; do
   [[ -x $exe ]] || { echo "run-demo: $exe not found (build with CONTIMO_BUILD_SERVICE=ON first)" >&2; exit 2; }
@@ -51,6 +52,42 @@ echo "\$ contimo-pick-and-place --jobs clients/pick_and_place/jobs.example.json"
 echo
 sleep 1  # the status topic is published every second: let it count the plans
 run status
+
+# The HTTP gateway, briefly: the same ik as JSON over HTTP (bash's /dev/tcp: no HTTP client needed), its
+# readiness and a few of its Prometheus metrics, then SIGTERM (exit 0).
+if [[ -x $gateway ]]; then
+  "$gateway" --domain "$domain" --listen 127.0.0.1:0 >"$log.gateway" 2>&1 &
+  gw=$!
+  port=
+  for _ in $(seq 1 50); do  # bounded: at most ~5 s
+    port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$log.gateway" | head -1)
+    [[ -n $port ]] && break
+    sleep 0.1
+  done
+  http() {  # METHOD PATH [BODY]: the response body (HTTP/1.0, so the server closes when done)
+    local body=${3:-}
+    exec 3<>"/dev/tcp/127.0.0.1/$port"
+    printf '%s %s HTTP/1.0\r\nHost: localhost\r\nContent-Type: application/json\r\nContent-Length: %d\r\n\r\n%s' \
+      "$1" "$2" "${#body}" "$body" >&3
+    sed '1,/^\r$/d' <&3
+    exec 3<&-
+  }
+  if [[ -n $port ]]; then
+    echo "== contimo-gateway (pid $gw) on http://127.0.0.1:$port/ =="
+    for _ in $(seq 1 30); do http GET /readyz | grep -q ready && break; sleep 0.1; done
+    echo "\$ curl http://127.0.0.1:$port/v1/ik -d '{\"robot\": \"cdr\", \"position\": [0.075, 0, -0.175]}'"
+    http POST /v1/ik '{"robot": "cdr", "position": [0.075, 0, -0.175]}'
+    echo "\$ curl http://127.0.0.1:$port/metrics | grep ..."
+    http GET /metrics | grep -E '^contimo_(gateway_http_requests_total|daemon_queue_depth|daemon_warm_cache_entries)' || true
+  fi
+  kill -TERM "$gw"
+  gw_status=0
+  wait "$gw" || gw_status=$?
+  echo "== contimo-gateway exited with status $gw_status =="
+  rm -f "$log.gateway"
+  [[ $gw_status == 0 ]] || exit "$gw_status"
+  echo
+fi
 
 kill -TERM "$daemon"
 status=0

@@ -83,6 +83,9 @@ void Gateway::routes() {
   s.new_task_queue = [n = options_.threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
   s.set_payload_max_length(options_.max_body);  // a longer body is answered 413 before it is read
   s.set_keep_alive_max_count(100000);
+  // Headers and body go out in separate writes: with Nagle's algorithm the body waits for the client's delayed
+  // ACK of the headers (40 ms on Linux), 300 times the round trip this server otherwise has.
+  s.set_tcp_nodelay(true);
   // An idle keep-alive connection holds its worker this long, and SIGTERM waits for it: short.
   s.set_keep_alive_timeout(2);
   s.set_read_timeout(10, 0);
@@ -149,7 +152,7 @@ std::optional<Answer> Gateway::failure(const client::Result& r, const char* op) 
   return std::nullopt;
 }
 
-std::optional<RobotDescription> Gateway::description(const std::string& robot, Answer& err) {
+std::shared_ptr<const RobotDescription> Gateway::description(const std::string& robot, Answer& err) {
   const auto now = std::chrono::steady_clock::now();
   {
     std::lock_guard<std::mutex> lock(describe_mutex_);
@@ -160,13 +163,13 @@ std::optional<RobotDescription> Gateway::description(const std::string& robot, A
   const client::Result r = client_.describe(robot, call_);
   if (auto f = failure(r, "describe")) {
     err = *f;
-    return std::nullopt;
+    return nullptr;
   }
   if (!r.ok()) {
     err = error(400, cli::strip_op(r.message, "describe"));
-    return std::nullopt;
+    return nullptr;
   }
-  RobotDescription d = client::description_of(r);
+  auto d = std::make_shared<const RobotDescription>(client::description_of(r));
   std::lock_guard<std::mutex> lock(describe_mutex_);
   if (descriptions_.size() > 64) descriptions_.clear();  // robot names come from requests: bounded
   descriptions_[robot] = Cached{d, now};

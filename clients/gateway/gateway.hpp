@@ -88,7 +88,7 @@ class Gateway {
   std::optional<Answer> failure(const client::Result& r, const char* op) const;
   //! The robot's description (cached for a few seconds: ik and fk answers need its motors for the backlash
   //! estimate, as `contimo --json` adds it); an error answer when unknown or the daemon fails.
-  std::optional<RobotDescription> description(const std::string& robot, Answer& error);
+  std::shared_ptr<const RobotDescription> description(const std::string& robot, Answer& error);
   Answer solution_answer(const std::string& robot, const char* command, const client::Result& r);
 
   GatewayOptions options_;
@@ -100,7 +100,7 @@ class Gateway {
   std::unique_ptr<httplib::Server> server_;
   std::mutex describe_mutex_;
   struct Cached {
-    RobotDescription description;
+    std::shared_ptr<const RobotDescription> description;  // shared, not copied, on every ik and fk
     std::chrono::steady_clock::time_point at;
   };
   std::map<std::string, Cached> descriptions_;

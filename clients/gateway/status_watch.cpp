@@ -46,8 +46,10 @@ std::vector<std::pair<std::string, bool>> StatusWatch::seen() const {
 }
 
 bool StatusWatch::ready() const {
-  for (const auto& s : fresh())
-    if (!s.shutting_down) return true;
+  std::lock_guard<std::mutex> lock(mutex_);  // on every request: no copies
+  const auto now = Clock::now();
+  for (const auto& [id, e] : latest_)
+    if (now - e.at < kFresh && !e.status.shutting_down) return true;
   return false;
 }
 

@@ -1,4 +1,4 @@
-# contimo on one host: the daemon, a status watcher and the pick-and-place scheduler example.
+# contimo on one host: the daemon, a status watcher, the HTTP gateway and the pick-and-place scheduler example.
 #   docker compose -f deploy/container/compose.yaml up -d        (or podman-compose)
 # Networking: every service uses the host network (DDS discovery is UDP and the default profile is
 # loopback-only) and the host IPC namespace (Fast DDS shared memory between containers lives in /dev/shm;
@@ -37,6 +37,18 @@ services:
     environment:
       <<: *env
       CONTIMO_WATCH_S: "5"
+    depends_on:
+      contimod: { condition: service_healthy }
+
+  # contimo-gateway (clients/gateway/): the HTTP API, Prometheus /metrics and the live page on the host's
+  # 127.0.0.1:8080 (host network). Set CONTIMO_GATEWAY_TOKEN to require a bearer token; to serve other hosts,
+  # listen on their interface and put TLS in front.
+  gateway:
+    <<: *contimo
+    command: ["bash", "-c", "exec contimo-gateway --domain \"$${CONTIMO_DOMAIN}\" --listen 127.0.0.1:8080"]
+    stop_signal: SIGTERM
+    stop_grace_period: 5s
+    restart: unless-stopped
     depends_on:
       contimod: { condition: service_healthy }
 

@@ -52,6 +52,7 @@ class Gateway {
     auto c = std::make_unique<httplib::Client>("127.0.0.1", port());
     c->set_read_timeout(30, 0);
     c->set_keep_alive(true);
+    c->set_tcp_nodelay(true);  // as HTTP clients do (curl, Python's): no Nagle wait between headers and body
     return c;
   }
   //! Until GET /readyz is 200 (a daemon's status seen) or `timeout`.

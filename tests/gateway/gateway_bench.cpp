@@ -1,0 +1,99 @@
+// HTTP ik round trip through contimo-gateway (keep-alive) against the DDS ik round trip of the client library,
+// in the same run: a private contimod and gateway (child processes), the same CDR targets, sequential calls,
+// alternating blocks of each kind so both see the same machine load. Prints both distributions and the ratio.
+//   contimo_gateway_bench [--requests N]   (default 4000 of each, in blocks of 250)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "support/daemon.hpp"
+// After the headers that include Eigen: httplib.h brings <resolv.h>, whose _res macro breaks Eigen.
+#include "gateway_process.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Stats {
+  double p50, p90, p99, mean;
+};
+
+Stats stats(std::vector<double> us) {
+  std::sort(us.begin(), us.end());
+  double sum = 0;
+  for (double v : us) sum += v;
+  auto at = [&](double q) { return us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))]; };
+  return {at(0.5), at(0.9), at(0.99), sum / static_cast<double>(us.size())};
+}
+
+double since_us(Clock::time_point t0) { return std::chrono::duration<double, std::micro>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int requests = 4000;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--requests") == 0) requests = std::max(250, std::atoi(argv[i + 1]));
+  const int domain = contimo::test_support::feature_domain();
+  contimo::test_support::Daemon daemon(domain);
+  if (!daemon.answers()) return std::fprintf(stderr, "contimod did not answer\n"), 1;
+  contimo::test_support::Gateway gateway(domain, "bench");
+  if (gateway.port() <= 0 || !gateway.ready()) return std::fprintf(stderr, "contimo-gateway did not start\n"), 1;
+
+  contimo::client::Client dds(contimo::test_support::client_options(domain));
+  if (!dds.wait_for_service(contimo::client::Millis(10000))) return 1;
+  contimo::client::CallOptions call;
+  call.warm_start = false;  // as the gateway asks
+  auto http = gateway.http();
+
+  // Points of the CDR paper's circle C1 (radius 75 mm at z = -0.175 m), one per call.
+  auto target = [](int k) {
+    const double a = 0.01 * k;
+    return contimo::Vec3(0.075 * std::cos(a), 0.075 * std::sin(a), -0.175);
+  };
+  std::vector<double> over_dds, over_http;
+  int failed = 0;
+  for (int k = 0; k < 200; ++k) {  // warm-up of both paths (connections, caches)
+    dds.ik("cdr", {target(k), std::nullopt}, call);
+    http->Post("/v1/ik", "{\"robot\":\"cdr\",\"position\":[0.075,0,-0.175]}", "application/json");
+  }
+  const int block = 250;
+  for (int done = 0; done < requests; done += block) {
+    for (int k = done; k < done + block; ++k) {
+      const auto t0 = Clock::now();
+      const auto r = dds.ik("cdr", {target(k), std::nullopt}, call);
+      over_dds.push_back(since_us(t0));
+      failed += !r.ok();
+    }
+    for (int k = done; k < done + block; ++k) {
+      const contimo::Vec3 p = target(k);
+      char body[160];
+      std::snprintf(body, sizeof body, "{\"robot\":\"cdr\",\"position\":[%.17g,%.17g,%.17g]}", p.x(), p.y(), p.z());
+      const auto t0 = Clock::now();
+      const auto r = http->Post("/v1/ik", body, "application/json");
+      over_http.push_back(since_us(t0));
+      failed += !r || r->status != 200;
+    }
+  }
+  const Stats d = stats(over_dds), h = stats(over_http);
+  std::printf("ik round trip, %d sequential calls each, CDR circle C1 targets, one client, keep-alive HTTP\n", requests);
+  std::printf("  DDS  (client library)   p50 %7.1f us  p90 %7.1f us  p99 %7.1f us  mean %7.1f us\n", d.p50, d.p90, d.p99, d.mean);
+  std::printf("  HTTP (contimo-gateway)  p50 %7.1f us  p90 %7.1f us  p99 %7.1f us  mean %7.1f us\n", h.p50, h.p90, h.p99, h.mean);
+  std::printf("  ratio HTTP / DDS        p50 %.2f  mean %.2f  (failed calls: %d)\n", h.p50 / d.p50, h.mean / d.mean, failed);
+  // The gateway's own view: its ik handler's mean time (DDS call included), from its latency histogram.
+  if (auto m = http->Get("/metrics"); m && m->status == 200) {
+    auto value = [&](const std::string& name) {
+      const auto at = m->body.find(name + "{operation=\"ik\"} ");
+      return at == std::string::npos ? 0.0 : std::atof(m->body.c_str() + at + name.size() + 17);
+    };
+    const double n = value("contimo_gateway_http_request_duration_seconds_count");
+    if (n > 0)
+      std::printf("  in the gateway's handler (parse, DDS call, JSON): mean %.1f us over %.0f requests\n",
+                  1e6 * value("contimo_gateway_http_request_duration_seconds_sum") / n, n);
+  }
+  return failed == 0 ? 0 : 1;
+}
