@@ -17,6 +17,13 @@ client::Millis millis(double s) { return client::Millis(static_cast<int64_t>(s *
 
 Answer error(int status, const std::string& message) { return {status, json{{"error", message}}}; }
 
+//! Equality in a time that does not depend on where the strings first differ (a token guessed byte by byte).
+bool same_secret(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i % (b.empty() ? 1 : b.size())]);
+  return diff == 0 && !b.empty();
+}
+
 }  // namespace
 
 Gateway::Gateway(GatewayOptions options)
@@ -50,9 +57,9 @@ void Gateway::stop() {
 
 bool Gateway::authorised(const httplib::Request& req) const {
   if (options_.token.empty()) return true;
-  if (req.get_header_value("Authorization") == "Bearer " + options_.token) return true;
+  if (same_secret(req.get_header_value("Authorization"), "Bearer " + options_.token)) return true;
   // EventSource (the page's live stream) cannot send headers: the token may come as a query parameter there.
-  return req.path == "/v1/events" && req.get_param_value("access_token") == options_.token;
+  return req.path == "/v1/events" && same_secret(req.get_param_value("access_token"), options_.token);
 }
 
 void Gateway::add(const char* method, const char* pattern, const char* operation, Handler h) {

@@ -318,6 +318,16 @@ TEST_F(GatewayE2E, TokenIsRequiredWhenGiven) {
   ASSERT_TRUE(right);
   EXPECT_EQ(right->status, 200);
   EXPECT_EQ(c->Get("/healthz")->status, 200);
+  // The page's event stream (a browser's EventSource sends no headers) takes the token as a query parameter.
+  EXPECT_EQ(c->Get("/v1/events")->status, 401);
+  EXPECT_EQ(c->Get("/v1/events?access_token=nope")->status, 401);
+  std::string first;
+  httplib::Client stream("127.0.0.1", guarded.port());
+  stream.Get("/v1/events?access_token=s3cret", [&](const char* data, size_t n) {
+    first.append(data, n);
+    return first.find("\n\n") == std::string::npos;  // one event, then close
+  });
+  EXPECT_EQ(first.rfind("data: {", 0), 0u) << first;
   // SIGTERM: the gateway stops serving, leaves DDS and exits 0.
   guarded.process().signal(SIGTERM);
   EXPECT_EQ(guarded.process().wait(std::chrono::milliseconds(5000)), 0);
