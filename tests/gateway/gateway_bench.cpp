@@ -1,13 +1,16 @@
 // HTTP ik round trip through contimo-gateway (keep-alive) against the DDS ik round trip of the client library,
 // in the same run: a private contimod and gateway (child processes), the same CDR targets, sequential calls,
 // alternating blocks of each kind so both see the same machine load. Prints both distributions and the ratio.
-//   contimo_gateway_bench [--requests N]   (default 4000 of each, in blocks of 250)
+// Then the daemon's ik round trip over DDS without, with 50 open page streams (/v1/events), and without again.
+//   contimo_gateway_bench [--requests N] [--streams S]   (default 4000 of each in blocks of 250; 50 streams)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <atomic>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/daemon.hpp"
@@ -35,9 +38,11 @@ double since_us(Clock::time_point t0) { return std::chrono::duration<double, std
 }  // namespace
 
 int main(int argc, char** argv) {
-  int requests = 4000;
-  for (int i = 1; i + 1 < argc; ++i)
+  int requests = 4000, streams = 50;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--requests") == 0) requests = std::max(250, std::atoi(argv[i + 1]));
+    if (std::strcmp(argv[i], "--streams") == 0) streams = std::max(0, std::min(60, std::atoi(argv[i + 1])));
+  }
   const int domain = contimo::test_support::feature_domain();
   contimo::test_support::Daemon daemon(domain);
   if (!daemon.answers()) return std::fprintf(stderr, "contimod did not answer\n"), 1;
@@ -95,5 +100,40 @@ int main(int argc, char** argv) {
       std::printf("  in the gateway's handler (parse, DDS call, JSON): mean %.1f us over %.0f requests\n",
                   1e6 * value("contimo_gateway_http_request_duration_seconds_sum") / n, n);
   }
+
+  // The page streams' cost to the daemon's other clients: DDS ik p50 without, with `streams` open, without.
+  auto dds_block = [&](double seconds) {  // as many calls as fit: each block sees several pushes
+    std::vector<double> us;
+    const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+    for (int k = 0; Clock::now() < end; ++k) {
+      const auto t0 = Clock::now();
+      failed += !dds.ik("cdr", {target(k), std::nullopt}, call).ok();
+      us.push_back(since_us(t0));
+    }
+    return stats(us).p50;
+  };
+  const double before = dds_block(4.0);
+  std::atomic<bool> stop{false};
+  std::atomic<int> events{0};
+  std::vector<std::thread> pages;
+  for (int i = 0; i < streams; ++i)
+    pages.emplace_back([&] {
+      httplib::Client c("127.0.0.1", gateway.port());
+      c.set_read_timeout(5, 0);
+      c.Get("/v1/events", [&](const char*, size_t) {
+        ++events;
+        return !stop.load();
+      });
+    });
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // every stream open and pushed to
+  const int events_before = events.load();
+  const double with = dds_block(4.0);
+  const int pushed = events.load() - events_before;
+  stop = true;
+  for (auto& t : pages) t.join();
+  const double after = dds_block(4.0);
+  std::printf("DDS ik p50 over 4 s: %.1f us without page streams, %.1f us with %d open (%d chunks pushed meanwhile), "
+              "%.1f us without again: %+.1f %% against the mean of the two without\n",
+              before, with, streams, pushed, after, 100.0 * (with / (0.5 * (before + after)) - 1.0));
   return failed == 0 ? 0 : 1;
 }
