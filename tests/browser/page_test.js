@@ -82,6 +82,14 @@ async function main() {
     const s2 = await page.$eval('#plan-view', c => Number(c.dataset.sample));
     check(s1 !== s2, `the plan animates (sample ${s1} -> ${s2})`);
     await shot('04-plan');
+    // A refused plan says why (the planar paper's line into a singularity).
+    await page.$eval('#plan-circle', e => (e.value = ''));
+    await page.type('#plan-line', '0,0,-0.5:-0.09,0,-0.5');
+    await page.click('#plan-go');
+    await page.waitForFunction(() => document.querySelector('#plan-result')?.classList.contains('refused'), { timeout: 15000 });
+    const refusal = await page.$eval('#plan-result', e => e.textContent);
+    check(refusal.startsWith('singular'), 'a refused plan says why: ' + refusal);
+    await shot('04b-plan-refused');
 
     // A workspace job to 100 %, then one cancelled from the page.
     const jobStarts = async (robot, resolution) => {

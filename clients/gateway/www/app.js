@@ -224,9 +224,18 @@ function animate(now) {
   const p = state.plan;
   if (!p) { state.animating = false; return; }
   const s = p.t.samples, canvas = $('#plan-view'), g = canvas.getContext('2d');
-  if (!s.length) {
+  if (!s.length) {  // refused: the robot at rest, and where (planar: a cross at the failing pose) and why
     drawRobot(canvas, p.robot, null, null, null);
-    if (p.t.failure) { g.fillStyle = '#b00'; g.fillText(`refused at sample ${p.t.failure.sample}: ${p.t.failure.kind}`, 10, 20); }
+    const f = p.t.failure;
+    if (f) {
+      g.fillStyle = g.strokeStyle = '#b00';
+      g.fillText(`refused at sample ${f.sample} (t = ${f.time.toFixed(2)} s): ${f.kind}`, 10, 20);
+      if (p.robot.type === 'planar') {
+        const scale = Math.min(canvas.width, canvas.height) / (2.6 * p.robot.base.radius);
+        const X = canvas.width / 2 + f.pose[0] * scale, Y = canvas.height / 2 - f.pose[1] * scale;
+        g.lineWidth = 2; g.beginPath(); g.moveTo(X - 6, Y - 6); g.lineTo(X + 6, Y + 6); g.moveTo(X + 6, Y - 6); g.lineTo(X - 6, Y + 6); g.stroke(); g.lineWidth = 1;
+      }
+    }
     state.animating = false;
     return;
   }

@@ -66,7 +66,7 @@ function drawPlanar(canvas, d, pose, bending, options = {}) {
   const line = (a, b, colour, width = 2) => {
     g.strokeStyle = colour; g.lineWidth = width; g.beginPath(); g.moveTo(...X(a)); g.lineTo(...X(b)); g.stroke(); g.lineWidth = 1;
   };
-  const P = [0, 1, 2].map(i => add([pose[0], pose[1]], rot(pose[2], [d.platform.joint_radius * Math.cos(d.platform.joint_angles[i]),
+  const P = !pose ? [] : [0, 1, 2].map(i => add([pose[0], pose[1]], rot(pose[2], [d.platform.joint_radius * Math.cos(d.platform.joint_angles[i]),
                                                                       d.platform.joint_radius * Math.sin(d.platform.joint_angles[i])])));
   for (let i = 0; i < 3; ++i) {
     const c = planarChain(d, i, bending ? bending[i] : 0);
