@@ -13,6 +13,10 @@ if(CONTIMO_BUILD_SERVICE)
   if(TARGET contimo-cyclone)
     add_subdirectory(interop)  # the Cyclone DDS client against contimod
   endif()
+  if(TARGET contimo-gateway)
+    add_subdirectory(gateway)  # contimo-gateway over HTTP
+    add_subdirectory(browser)  # and its page in a headless Chromium
+  endif()
 endif()
 # One test folder per feature library (CONTIMO_SKIP_FEATURES leaves one out on purpose).
 foreach(dir trajectory kinetostatic constrained calibration)
