@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "contimo/environment.hpp"
+#include "contimo/exit_status.hpp"
 #include "gateway.hpp"
 
 #ifndef CONTIMO_GATEWAY_WWW_DIR
@@ -50,7 +52,9 @@ int main(int argc, char** argv) {
   o.www_dir = default_www_dir();
   if (const char* t = std::getenv("CONTIMO_GATEWAY_TOKEN")) o.token = t;
   app.add_option("--listen", listen, "HOST:PORT to serve HTTP on (port 0: any free port, printed at start)")->capture_default_str();
-  app.add_option("--domain", o.domain, "DDS domain id of the daemon")->capture_default_str()->check(CLI::Range(0, 232));
+  app.set_version_flag("--version", "contimo-gateway " CONTIMO_VERSION);
+  app.add_option("--domain", o.domain, "DDS domain id of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
+      ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", o.profile, "Fast DDS XML profile (default: the loopback profile)");
   app.add_option("--token", o.token,
                  "Bearer token that /v1 and /metrics require (default: $CONTIMO_GATEWAY_TOKEN; empty: none). "
@@ -65,7 +69,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return contimo::exit_status::of_parse(app, e);  // 0 for --help and --version, else 2
   }
 
   // SIGTERM, SIGINT and SIGHUP are taken by one thread with sigwait (blocked everywhere else, before any thread
@@ -97,9 +101,10 @@ int main(int argc, char** argv) {
     return ok ? 0 : 1;
   } catch (const CLI::ValidationError& e) {
     std::cerr << "contimo-gateway: " << e.what() << "\n";
-    return 2;
+    return contimo::exit_status::usage;
   } catch (const std::exception& e) {
+    // It could not start (the address taken, the profile): as contimod, status 3 (README, "Exit statuses").
     std::cerr << "contimo-gateway: " << e.what() << "\n";
-    return 1;
+    return contimo::exit_status::robot;
   }
 }

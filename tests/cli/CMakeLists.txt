@@ -3,6 +3,6 @@
 add_test(NAME cli.exit_statuses
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_statuses.sh ${PROJECT_VERSION} $<TARGET_FILE:contimo>
                  $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load> $<TARGET_FILE:contimo-pick-and-place>
-                 $<TARGET_FILE:contimo-ipopt-worker>)
+                 $<TARGET_FILE:contimo-ipopt-worker> $<$<TARGET_EXISTS:contimo-gateway>:$<TARGET_FILE:contimo-gateway>>)
 set_tests_properties(cli.exit_statuses PROPERTIES LABELS "cli;service" TIMEOUT 60
                      ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")

@@ -2,9 +2,11 @@
 # The exit statuses every program shares (README, "Exit statuses"; solver/include/contimo/exit_status.hpp),
 # --version on each, and the domain from the environment (contimo/environment.hpp; flags win). Status 4 is checked
 # against a domain where no daemon runs; the environment against a daemon started here.
-#   exit_statuses.sh VERSION CONTIMO CONTIMOD CONTIMO_LOAD CONTIMO_PICK_AND_PLACE CONTIMO_IPOPT_WORKER
+#   exit_statuses.sh VERSION CONTIMO CONTIMOD CONTIMO_LOAD CONTIMO_PICK_AND_PLACE CONTIMO_IPOPT_WORKER [CONTIMO_GATEWAY]
 set -uo pipefail
-version=$1 contimo=$2 contimod=$3 load=$4 pnp=$5 worker=$6
+version=$1 contimo=$2 contimod=$3 load=$4 pnp=$5 worker=$6 gateway=${7:-}
+programs=("$contimo" "$contimod" "$load" "$pnp" "$worker")
+[ -n "$gateway" ] && programs+=("$gateway")
 failures=0
 unset CONTIMO_DOMAIN ROS_DOMAIN_ID
 # A domain where no daemon runs: 160..229, chosen by pid as the feature tests do (none is started here).
@@ -23,14 +25,14 @@ expect() {
 }
 trap 'rm -f /tmp/contimo-exit-$$.out' EXIT
 
-for p in "$contimo" "$contimod" "$load" "$pnp" "$worker"; do
+for p in "${programs[@]}"; do
   name=$(basename "$p")
   out=$("$p" --version 2>&1)
   [ "$out" = "$name $version" ] || { echo "FAIL: '$name --version' printed '$out'"; failures=$((failures + 1)); }
   expect 0 "$p" --version
   expect 2 "$p" --no-such-flag
 done
-for p in "$contimo" "$contimod" "$load" "$pnp"; do expect 0 "$p" --help; done
+for p in "$contimo" "$contimod" "$load" "$pnp" $gateway; do expect 0 "$p" --help; done
 
 # 0 and 1: solver statuses.
 expect 0 "$contimo" --local ik --robot cdr --position 0.075,0,-0.175
@@ -46,6 +48,7 @@ expect 3 "$contimo" --local ik --robot nosuch --position 0,0,0
 expect 3 "$contimo" --local ik --robot-file /nonexistent/robot.json --position 0,0,0
 expect 3 "$contimod" --robot-dir /nonexistent --domain "$domain" --log-level off
 expect 3 "$worker" --robot-dir /nonexistent </dev/null
+[ -n "$gateway" ] && expect 2 "$gateway" --listen nocolon
 # 4: no daemon on this domain.
 expect 4 "$contimo" --domain "$domain" --timeout 0.3 ping
 expect 4 "$contimo" --domain "$domain" --timeout 0.3 status
