@@ -3,6 +3,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <mutex>
+#include <set>
+
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -36,14 +39,26 @@ bool udp_port_free(uint32_t port) {
 //! taken, moves to the next free one but still announces the taken port too (service/FAST-DDS-NOTES.md,
 //! "Participant ids"); a Cyclone DDS peer that sends to that stale locator reaches whoever owns the port now.
 //! Choosing the id up front makes Fast DDS bind what it announces.
+//! Ids this process has handed out are never chosen again: Fast DDS refuses an id that a participant of this
+//! process holds, and a participant it numbered itself (a fallback below) binds other ports than its id's, so free
+//! ports do not mean a free id. Refused creations took Fast DDS 2.9.1 down a path that crashed contimo-load at exit
+//! (139) beside short-lived clients (Churn.ShortLivedClientsBesideALoadedDaemonKeepBeingAccepted, 1 run in 3).
+std::mutex ids_mutex;
+std::set<int> ids_handed_out;  // under ids_mutex
+
 int first_free_participant_id(const eprosima::fastrtps::rtps::PortParameters& p, uint32_t domain) {
   constexpr int max_id = 120;  // Fast DDS's own limit of participants per domain and host
   const uint32_t base = p.portBase + p.domainIDGain * domain;
+  std::lock_guard<std::mutex> lock(ids_mutex);
   for (int id = 0; id < max_id; ++id) {
+    if (ids_handed_out.count(id)) continue;
     const uint32_t step = p.participantIDGain * static_cast<uint32_t>(id);
-    if (udp_port_free(base + p.offsetd1 + step) && udp_port_free(base + p.offsetd3 + step)) return id;
+    if (udp_port_free(base + p.offsetd1 + step) && udp_port_free(base + p.offsetd3 + step)) {
+      ids_handed_out.insert(id);
+      return id;
+    }
   }
-  return -1;
+  return -1;  // Fast DDS numbers it
 }
 
 }  // namespace
