@@ -3,7 +3,8 @@
 # Debian's archive (debootstrap, as test_container.sh), then `deploy/setup.sh packages` (apt-get update and every
 # package the project needs), then a configure and a build of one target per dependency family: the CLI with the
 # local solvers module (Fast DDS, Ipopt/MUMPS, Ceres, CLI11, nlohmann-json), contimod (spdlog), a test (GoogleTest)
-# and a benchmark (Google Benchmark). With --full: the README's whole test command instead (an hour on 2 cores).
+# and a benchmark (Google Benchmark), the gateway (cpp-httplib) and the Cyclone DDS client (idlc); the test tools
+# promtool, chromium, node and npm must be on the path. With --full: the README's whole test command instead (an hour on 2 cores).
 # Proves that a dependency an issue adds is installed by the set-up, not only present on this machine.
 #
 #   tests/deploy/fresh_setup.sh [--full]       (root; podman, buildah, runc, debootstrap are installed if missing)
@@ -39,8 +40,10 @@ if [[ $full == 1 ]]; then
 else
   steps='deploy/setup.sh packages &&
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null &&
-    cmake --build build -j2 --target contimo contimod contimo_calibration_tests contimo_bench -- --no-print-directory |
-      grep -E "error:|Built target (contimo|contimod|contimo_calibration_tests|contimo_bench|contimo_local_solvers)$" &&
+    cmake --build build -j2 --target contimo contimod contimo_calibration_tests contimo_bench contimo-gateway \
+      contimo-cyclone -- --no-print-directory |
+      grep -E "error:|Built target (contimo|contimod|contimo_calibration_tests|contimo_bench|contimo_local_solvers|contimo-gateway|contimo-cyclone)$" &&
+    command -v promtool chromium node npm &&
     build/clients/contimo/contimo --local ik --robot cdr --position 0.3,0,-0.1 --constrained always | tail -1 &&
     build/tests/calibration/contimo_calibration_tests --gtest_brief=1 | tail -2'
 fi
