@@ -52,7 +52,7 @@ packages=(
   libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   procps iproute2 ccache
-  libcpp-httplib-dev prometheus  # contimo-gateway's HTTP server; promtool checks its /metrics
+  libcpp-httplib-dev prometheus curl  # contimo-gateway's HTTP server; promtool checks its /metrics; curl: the shell tests' HTTP client
 )
 # The browser test (tests/browser, label browser, part of `test`): Debian's Chromium, and Node.js with npm for
 # puppeteer-core (installed by the test itself with `npm ci` from its committed lock file). A Node.js installed

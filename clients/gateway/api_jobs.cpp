@@ -51,12 +51,14 @@ Answer Gateway::job_start(const httplib::Request& req) {
   const auto d = description(robot, err);
   if (!d) return err;
   const JobStart start = gateway::job_start(body, d->type == RobotType::cdr ? 0.005 : 0.001);  // the CLI's defaults
-  client::Result r;
-  switch (start.kind) {
-    case JobStart::Kind::workspace: r = client_.job_start_workspace(robot, start.workspace, call_); break;
-    case JobStart::Kind::calibrate: r = client::job_start_calibrate(client_, robot, start.calibrate, call_); break;
-    case JobStart::Kind::backlash: r = client::job_start_backlash(client_, robot, start.backlash, call_); break;
-  }
+  const client::Result r = daemon("job_start", [&] {
+    switch (start.kind) {
+      case JobStart::Kind::calibrate: return client::job_start_calibrate(client_, robot, start.calibrate, call_);
+      case JobStart::Kind::backlash: return client::job_start_backlash(client_, robot, start.backlash, call_);
+      case JobStart::Kind::workspace: break;
+    }
+    return client_.job_start_workspace(robot, start.workspace, call_);
+  });
   if (auto f = failure(r, "job_start")) return *f;
   const auto info = client::job_of(r);
   if (!r.ok() || !info) return refused(r, "job_start");
@@ -76,7 +78,7 @@ Answer Gateway::job_list(const httplib::Request&) { return {200, json{{"jobs", j
 Answer Gateway::job_get(const httplib::Request& req) {
   const uint64_t id = job_id_of(req);
   if (auto a = unavailable()) return *a;
-  const client::Result r = client_.job_result(id, call_);
+  const client::Result r = daemon("job_result", [&] { return client_.job_result(id, call_); });
   if (auto f = failure(r, "job_result")) return *f;
   const auto info = client::job_of(r);
   if (!info) return refused(r, "job_result");
@@ -100,7 +102,7 @@ Answer Gateway::job_get(const httplib::Request& req) {
 Answer Gateway::job_cancel(const httplib::Request& req) {
   const uint64_t id = job_id_of(req);
   if (auto a = unavailable()) return *a;
-  const client::Result r = client_.job_cancel(id, call_);
+  const client::Result r = daemon("job_cancel", [&] { return client_.job_cancel(id, call_); });
   if (auto f = failure(r, "job_cancel")) return *f;
   const auto info = client::job_of(r);
   if (!r.ok() || !info) return refused(r, "job_cancel");

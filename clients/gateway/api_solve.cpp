@@ -18,7 +18,7 @@ int http_status_of(Status s) { return s == Status::invalid_request ? 400 : 200; 
 
 Answer Gateway::robots(const httplib::Request&) {
   if (auto a = unavailable()) return *a;
-  const client::Result r = client_.describe("", call_);
+  const client::Result r = daemon("robots", [&] { return client_.describe("", call_); });
   if (auto f = failure(r, "describe")) return *f;
   if (!r.ok()) return {502, json{{"error", "contimod: " + r.message}}};
   return {200, json{{"robots", json::parse(r.description)}}};
@@ -48,7 +48,7 @@ Answer Gateway::ik(const httplib::Request& req) {
   const std::string robot = robot_of(body);
   const IkRequest request = ik_request(body);
   if (auto a = unavailable()) return *a;
-  return solution_answer(robot, "ik", client_.ik(robot, request, call_));
+  return solution_answer(robot, "ik", daemon("ik", [&] { return client_.ik(robot, request, call_); }));
 }
 
 Answer Gateway::fk(const httplib::Request& req) {
@@ -56,7 +56,7 @@ Answer Gateway::fk(const httplib::Request& req) {
   const std::string robot = robot_of(body);
   const FkRequest request = fk_request(body);
   if (auto a = unavailable()) return *a;
-  return solution_answer(robot, "fk", client_.fk(robot, request, call_));
+  return solution_answer(robot, "fk", daemon("fk", [&] { return client_.fk(robot, request, call_); }));
 }
 
 Answer Gateway::plan(const httplib::Request& req) {
@@ -70,7 +70,7 @@ Answer Gateway::plan(const httplib::Request& req) {
     throw BadRequest(std::string("spec: ") + e.what());
   }
   if (auto a = unavailable()) return *a;
-  const client::Result r = client_.plan(robot, text, call_);
+  const client::Result r = daemon("plan", [&] { return client_.plan(robot, text, call_); });
   if (auto f = failure(r, "plan")) return *f;
   const Trajectory t = client::trajectory_of(r);
   return {http_status_of(t.status), cli::trajectory_object(robot, t)};

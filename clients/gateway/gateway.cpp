@@ -1,5 +1,6 @@
 #include "gateway.hpp"
 
+#include <cstdlib>
 #include <iostream>
 
 #include "contimo_cli/dds_errors.hpp"
@@ -25,6 +26,24 @@ bool same_secret(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::pair<const char*, std::string> Gateway::library_error(const httplib::Request& req, int status) const {
+  if (status == 404) return {"not_found", "no such resource: " + req.method + " " + req.path};
+  if (status == 413) {
+    // cpp-httplib refuses a form-encoded body over 8 KiB itself, whatever --max-body says: `curl -d` sends that
+    // content type unless told otherwise, so say how to send JSON.
+    const bool within_max = std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10) <= options_.max_body;
+    if (within_max && req.get_header_value("Content-Type") == "application/x-www-form-urlencoded")
+      return {"oversized", "a body sent as application/x-www-form-urlencoded (curl -d's default) is limited to 8192 "
+                           "bytes: send the JSON with \"Content-Type: application/json\" (limit " +
+                               std::to_string(options_.max_body) + " bytes)"};
+    return {"oversized", "the request body is over the limit of " + std::to_string(options_.max_body) + " bytes"};
+  }
+  // Requests the HTTP library refused before any handler (a malformed request line or header, a URI too long):
+  // the reason phrase, not "no such resource".
+  return {"malformed", "HTTP " + std::to_string(status) + ": the HTTP library refused this request (" +
+                           (status == 414 ? std::string("URI too long") : status == 400 ? "malformed request" : "not served") + ")"};
+}
 
 Gateway::Gateway(GatewayOptions options)
     : options_(std::move(options)),
@@ -109,10 +128,9 @@ void Gateway::routes() {
   });
   s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;  // a handler's own answer
-    std::string message = "no such resource: " + req.method + " " + req.path;
-    if (res.status == 413) message = "the request body is over the limit of " + std::to_string(options_.max_body) + " bytes";
+    const auto [operation, message] = library_error(req, res.status);
     res.set_content(json{{"error", message}}.dump() + "\n", "application/json");
-    metrics_.record(res.status == 413 ? "oversized" : "not_found", res.status, 0.0);
+    metrics_.record(operation, res.status, 0.0);
   });
 
   add("GET", "/v1/robots", "robots", &Gateway::robots);
@@ -167,7 +185,7 @@ std::shared_ptr<const RobotDescription> Gateway::description(const std::string& 
     // A few seconds: a robot directory reloaded by SIGHUP shows soon.
     if (it != descriptions_.end() && now - it->second.at < std::chrono::seconds(10)) return it->second.description;
   }
-  const client::Result r = client_.describe(robot, call_);
+  const client::Result r = daemon("describe", [&] { return client_.describe(robot, call_); });
   if (auto f = failure(r, "describe")) {
     err = *f;
     return nullptr;

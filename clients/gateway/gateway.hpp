@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -62,6 +63,8 @@ class Gateway {
   void routes();
   void add(const char* method, const char* pattern, const char* operation, Handler h);
   bool authorised(const httplib::Request& req) const;
+  //! The metrics operation and the message of a status the HTTP library set itself (no handler ran).
+  std::pair<const char*, std::string> library_error(const httplib::Request& req, int status) const;
 
   // api_solve.cpp
   Answer robots(const httplib::Request&);
@@ -90,6 +93,14 @@ class Gateway {
   //! estimate, as `contimo --json` adds it); an error answer when unknown or the daemon fails.
   std::shared_ptr<const RobotDescription> description(const std::string& robot, Answer& error);
   Answer solution_answer(const std::string& robot, const char* command, const client::Result& r);
+  //! `call()` (one call of client_), timed into the daemon-call histogram of `operation`.
+  template <class Call>
+  client::Result daemon(const char* operation, Call&& call) {
+    const auto t0 = std::chrono::steady_clock::now();
+    client::Result r = call();
+    metrics_.record_daemon_call(operation, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    return r;
+  }
 
   GatewayOptions options_;
   client::Client client_;

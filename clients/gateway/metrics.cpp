@@ -32,17 +32,41 @@ void family(std::ostringstream& o, const char* name, const char* type, const cha
   o << "# HELP " << name << ' ' << help << "\n# TYPE " << name << ' ' << type << '\n';
 }
 
+template <class Histograms>
+void histograms(std::ostringstream& o, const char* name, const char* help, const Histograms& by_operation) {
+  family(o, name, "histogram", help);
+  for (const auto& [op, h] : by_operation) {
+    uint64_t cumulative = 0;
+    const std::string label = "operation=\"" + escape(op) + "\"";
+    for (std::size_t i = 0; i < kLatencyBuckets.size(); ++i) {
+      cumulative += h.buckets[i];
+      o << name << "_bucket{" << label << ",le=\"" << number(kLatencyBuckets[i]) << "\"} " << cumulative << '\n';
+    }
+    o << name << "_bucket{" << label << ",le=\"+Inf\"} " << h.count << '\n';
+    o << name << "_sum{" << label << "} " << number(h.sum) << '\n';
+    o << name << "_count{" << label << "} " << h.count << '\n';
+  }
+}
+
 }  // namespace
+
+void Metrics::Histogram::add(double seconds) {
+  std::size_t i = 0;
+  while (i < kLatencyBuckets.size() && seconds > kLatencyBuckets[i]) ++i;
+  if (i < kLatencyBuckets.size()) ++buckets[i];
+  ++count;
+  sum += seconds;
+}
 
 void Metrics::record(const std::string& operation, int http_status, double seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++requests_[{operation, http_status}];
-  Histogram& h = latency_[operation];
-  std::size_t i = 0;
-  while (i < kLatencyBuckets.size() && seconds > kLatencyBuckets[i]) ++i;
-  if (i < kLatencyBuckets.size()) ++h.buckets[i];
-  ++h.count;
-  h.sum += seconds;
+  latency_[operation].add(seconds);
+}
+
+void Metrics::record_daemon_call(const std::string& operation, double seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  daemon_calls_[operation].add(seconds);
 }
 
 void Metrics::stream_opened() {
@@ -76,20 +100,11 @@ std::string Metrics::prometheus(const std::vector<client::ServiceStatus>& daemon
     for (const auto& [key, n] : requests_)
       o << "contimo_gateway_http_requests_total{operation=\"" << escape(key.first) << "\",code=\"" << key.second
         << "\"} " << n << '\n';
-    family(o, "contimo_gateway_http_request_duration_seconds", "histogram",
-           "Time from an HTTP request's arrival to its answer (DDS round trip included), by API operation.");
-    for (const auto& [op, h] : latency_) {
-      uint64_t cumulative = 0;
-      const std::string label = "operation=\"" + escape(op) + "\"";
-      for (std::size_t i = 0; i < kLatencyBuckets.size(); ++i) {
-        cumulative += h.buckets[i];
-        o << "contimo_gateway_http_request_duration_seconds_bucket{" << label << ",le=\"" << number(kLatencyBuckets[i])
-          << "\"} " << cumulative << '\n';
-      }
-      o << "contimo_gateway_http_request_duration_seconds_bucket{" << label << ",le=\"+Inf\"} " << h.count << '\n';
-      o << "contimo_gateway_http_request_duration_seconds_sum{" << label << "} " << number(h.sum) << '\n';
-      o << "contimo_gateway_http_request_duration_seconds_count{" << label << "} " << h.count << '\n';
-    }
+    histograms(o, "contimo_gateway_http_request_duration_seconds",
+               "Time from an HTTP request's arrival to its answer (DDS round trip included), by API operation.", latency_);
+    histograms(o, "contimo_gateway_daemon_call_duration_seconds",
+               "Time of the gateway's calls to the daemon (DDS round trip and solve) made for HTTP requests, by API operation.",
+               daemon_calls_);
     family(o, "contimo_gateway_event_streams", "gauge", "Server-sent event streams (live pages) open now.");
     o << "contimo_gateway_event_streams " << streams_ << '\n';
     family(o, "contimo_gateway_event_streams_opened_total", "counter", "Server-sent event streams opened since start.");

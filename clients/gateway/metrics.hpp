@@ -25,6 +25,9 @@ class Metrics {
  public:
   //! One HTTP request: the API operation ("ik", "job_start", ...), the HTTP status sent, and its time [s].
   void record(const std::string& operation, int http_status, double seconds);
+  //! One call to the daemon made for an HTTP request, [s]: the part of that request's time spent on DDS and in
+  //! the daemon, so that the gateway's own share (the HTTP request's time less this) can be told apart.
+  void record_daemon_call(const std::string& operation, double seconds);
   void stream_opened();
   void stream_closed();
 
@@ -40,10 +43,12 @@ class Metrics {
     std::array<uint64_t, kLatencyBuckets.size()> buckets{};  // non-cumulative; rendered cumulative
     uint64_t count = 0;
     double sum = 0.0;
+    void add(double seconds);
   };
   mutable std::mutex mutex_;
   std::map<std::pair<std::string, int>, uint64_t> requests_;
   std::map<std::string, Histogram> latency_;
+  std::map<std::string, Histogram> daemon_calls_;
   int streams_ = 0;
   uint64_t streams_total_ = 0;
 };

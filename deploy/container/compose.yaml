@@ -45,7 +45,7 @@ services:
   # listen on their interface and put TLS in front.
   gateway:
     <<: *contimo
-    command: ["bash", "-c", "exec contimo-gateway --domain \"$${CONTIMO_DOMAIN}\" --listen 127.0.0.1:8080"]
+    command: ["contimo-gateway", "--listen", "127.0.0.1:8080"]  # reads CONTIMO_DOMAIN itself
     stop_signal: SIGTERM
     stop_grace_period: 5s
     restart: unless-stopped

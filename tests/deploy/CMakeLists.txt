@@ -10,9 +10,14 @@ add_executable(contimo_secure_probe secure_probe.cpp)
 target_link_libraries(contimo_secure_probe PRIVATE contimo::wire)
 contimo_target_options(contimo_secure_probe)
 
+# With contimo-gateway built (libcpp-httplib-dev found), the test also runs it under DDS Security.
+set(contimo_security_gateway "")
+if(TARGET contimo-gateway)
+  set(contimo_security_gateway $<TARGET_FILE:contimo-gateway>)
+endif()
 add_test(NAME deploy.security
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_security.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo>
-                 $<TARGET_FILE:contimo_secure_probe> ${CMAKE_CURRENT_BINARY_DIR}/security)
+                 $<TARGET_FILE:contimo_secure_probe> ${CMAKE_CURRENT_BINARY_DIR}/security ${contimo_security_gateway})
 set_tests_properties(deploy.security PROPERTIES LABELS "security;deploy" TIMEOUT 240)
 
 # The image does not depend on the host build's sanitizer flags: CI's ASan/TSan runs of the suite would only

@@ -38,7 +38,7 @@ fi
 run=(podman --runtime runc run --network host --ulimit nofile=1024:1024 --ulimit nproc=4096:4096)
 built_base=0 created_image=0
 cleanup() {
-  podman rm -f -t 0 "$name" "$name-secure" "$client_name" >/dev/null 2>&1
+  podman rm -f -t 0 "$name" "$name-secure" "$name-gateway" "$client_name" >/dev/null 2>&1
   [[ -n ${pki:-} ]] && rm -rf "$pki"
   if [[ $created_image == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$image" >/dev/null 2>&1; fi
   if [[ $built_base == 1 && ${CONTIMO_CONTAINER_KEEP:-0} != 1 ]]; then podman rmi -f "$base" >/dev/null 2>&1; fi
@@ -141,6 +141,39 @@ host_contimo --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1; check_answe
 check_answer "ik from a second container" "$out"
 "${run[@]}" --rm --name "$client_name" --ipc host "$image" contimo --domain "$domain" --timeout 5 "${fk[@]}" >"$out" 2>&1
 check_answer "fk from a second container" "$out"
+
+# --- contimo-gateway from the same image, as the compose file runs it (CONTIMO_DOMAIN read by the program) -------
+gateway_name=$name-gateway
+if "${run[@]}" -d --name "$gateway_name" --ipc host -e CONTIMO_DOMAIN="$domain" "$image" \
+     contimo-gateway --listen 127.0.0.1:0 >/dev/null; then
+  port=
+  for _ in $(seq 1 100); do  # bounded: ~10 s to its "listening" line
+    port=$(podman logs "$gateway_name" 2>/dev/null | sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' | head -1)
+    [[ -n $port ]] && break
+    sleep 0.1
+  done
+  code=
+  for _ in $(seq 1 50); do  # bounded: ~10 s until it has seen the daemon's status
+    [[ -n $port ]] || break
+    code=$(curl -s -m 2 -o /dev/null -w '%{http_code}' "http://127.0.0.1:$port/readyz")
+    [[ $code == 200 ]] && break
+    sleep 0.2
+  done
+  if [[ $code == 200 ]] &&
+     curl -s -m 5 -H 'Content-Type: application/json' -d '{"robot": "cdr", "position": [0.075, 0, -0.175]}' \
+       "http://127.0.0.1:$port/v1/ik" >"$out" && grep -q '"status":"ok"' "$out" &&
+     curl -s -m 5 "http://127.0.0.1:$port/" | grep -q '<title>'; then
+    say "gateway container: ready on port $port, HTTP ik ok, the page served"
+  else
+    podman logs "$gateway_name" 2>&1 | tail -5; cat "$out"; fail "gateway container: readyz '$code', no ik answer or page"
+  fi
+  podman stop -t 10 "$gateway_name" >/dev/null 2>&1
+  code=$(podman inspect --format '{{.State.ExitCode}}' "$gateway_name")
+  [[ $code == 0 ]] && say "gateway container: exit status 0 on stop" || fail "gateway container: exit status $code"
+  podman rm -f "$gateway_name" >/dev/null 2>&1
+else
+  fail "cannot start the gateway container"
+fi
 
 # --- health check: the image's own HEALTHCHECK, run by hand (no systemd timers here) ----------------------------
 health=

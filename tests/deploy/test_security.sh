@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # DDS Security on loopback: contimod with the secure profile and a test PKI, then clients with a valid
 # certificate, a certificate of another CA, an expired certificate and none, and an observer.
-#   test_security.sh CONTIMOD CONTIMO SECURE_PROBE WORKDIR
+#   test_security.sh CONTIMOD CONTIMO SECURE_PROBE WORKDIR [GATEWAY]
 # Expected: the valid client gets replies; the others get no reply (client-side timeout) or cannot even
 # create their participant; the daemon keeps serving; the observer reads status but cannot write requests.
+# With GATEWAY (contimo-gateway): a gateway with its own motion-client identity serves HTTP ik and the
+# daemon's metrics; one without an identity sees no daemon (503).
 set -uo pipefail
-contimod=$1 contimo=$2 probe=$3 work=$4
+contimod=$1 contimo=$2 probe=$3 work=$4 gateway=${5:-}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 failures=0
@@ -25,8 +27,10 @@ pki=$work/pki
 domain=$(( 120 + $$ % 60 ))
 log=$work/contimod.log
 daemon=
+gateway_pid=
 cleanup() {
-  if [[ -n $daemon ]] && kill -0 "$daemon" 2>/dev/null; then kill -KILL "$daemon" 2>/dev/null; fi
+  local p
+  for p in $gateway_pid $daemon; do kill -0 "$p" 2>/dev/null && kill -KILL "$p" 2>/dev/null; done
 }
 trap cleanup EXIT
 
@@ -118,14 +122,76 @@ as "$mallory" 5 ping && say "mallory: its own ping answered (client id mallory-.
   { cat "$work/out"; fail "mallory (a valid motion-client) got no answer on its own topic"; }
 serving "beside mallory"
 
-# 5. Clean stop.
+# 5. contimo-gateway under DDS Security: its own motion-client identity (a name of its own, so its replies are
+#    private to it too). Its HTTP answers come from the secure daemon; without an identity it sees none.
+start_gateway() {  # PROFILE: starts it on a free port; sets gateway_pid and port
+  "$gateway" --domain "$domain" --profile "$1" --listen 127.0.0.1:0 >"$work/gateway.out" 2>"$work/gateway.err" &
+  gateway_pid=$! port=
+  for _ in $(seq 1 100); do  # bounded: ~10 s
+    port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$work/gateway.out" | head -1)
+    [[ -n $port ]] && break
+    kill -0 "$gateway_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+}
+http() { curl -s -m 5 -o "$work/http.out" -w '%{http_code}' "$@"; }
+stop_gateway() {  # NAME: SIGTERM, exit status 0
+  local rc=0
+  kill -TERM "$gateway_pid"; wait "$gateway_pid" || rc=$?
+  gateway_pid=
+  [[ $rc == 0 ]] && say "$1: stopped with exit 0" || fail "$1: exit status $rc on SIGTERM"
+}
+if [[ -n $gateway ]]; then
+  "$root/deploy/security/make-test-pki.sh" "$pki" gateway:motion-client >/dev/null || fail "make-test-pki.sh gateway"
+  start_gateway "$pki/gateway/profile.xml"
+  if [[ -z $port ]]; then
+    cat "$work/gateway.out" "$work/gateway.err"; fail "secure gateway did not start"
+  else
+    code=
+    for _ in $(seq 1 50); do  # bounded: ~10 s for the handshakes and the first status sample
+      code=$(http "http://127.0.0.1:$port/readyz")
+      [[ $code == 200 ]] && break
+      sleep 0.2
+    done
+    if [[ $code == 200 ]] && [[ $(http -H 'Content-Type: application/json' \
+          -d '{"robot": "cdr", "position": [0.075, 0, -0.175]}' "http://127.0.0.1:$port/v1/ik") == 200 ]] &&
+       grep -q '"status":"ok"' "$work/http.out"; then
+      say "gateway (motion-client identity): ready, HTTP ik answered by the secure daemon"
+    else
+      cat "$work/http.out" "$work/gateway.err"; fail "gateway with its identity: readyz $code, no ik answer"
+    fi
+    if [[ $(http "http://127.0.0.1:$port/metrics") == 200 ]] && grep -q '^contimo_daemon_up{instance=".*"} 1' "$work/http.out"; then
+      say "gateway: /metrics has the secure daemon's status"
+    else
+      fail "gateway: /metrics without the daemon"
+    fi
+    stop_gateway "gateway (motion-client identity)"
+  fi
+  start_gateway "$root/deploy/profiles/loopback.xml"
+  if [[ -z $port ]]; then
+    cat "$work/gateway.out" "$work/gateway.err"; fail "gateway without an identity did not start"
+  else
+    sleep 3  # longer than the daemon's status period (1 s): a sample would have come by now
+    code=$(http -H 'Content-Type: application/json' -d '{"robot": "cdr", "position": [0.075, 0, -0.175]}' \
+             "http://127.0.0.1:$port/v1/ik")
+    if [[ $code == 503 ]] && [[ $(http "http://127.0.0.1:$port/readyz") == 503 ]]; then
+      say "gateway without an identity: 503, the secure daemon is invisible to it ($(cut -c1-100 "$work/http.out"))"
+    else
+      cat "$work/http.out"; fail "gateway without an identity got HTTP $code"
+    fi
+    stop_gateway "gateway without an identity"
+  fi
+  serving "beside the gateways"
+fi
+
+# 6. Clean stop.
 kill -TERM "$daemon"
 rc=0
 wait "$daemon" || rc=$?
 daemon=
 [[ $rc == 0 ]] && say "contimod stopped with exit 0" || { tail -5 "$log"; fail "contimod exit status $rc"; }
 
-# 6. Security cannot be lost behind the secure profile's name: an environment default profile without security
+# 7. Security cannot be lost behind the secure profile's name: an environment default profile without security
 #    (FASTRTPS_DEFAULT_PROFILES_FILE) does not replace the one given with --profile.
 FASTRTPS_DEFAULT_PROFILES_FILE=$root/deploy/profiles/loopback.xml \
   "$contimod" --domain "$domain" --profile "$pki/contimod/profile.xml" --stats-s 0 >"$log" 2>&1 &
@@ -143,7 +209,7 @@ fi
 refused "no certificate, daemon beside an unsecured environment profile" "$root/deploy/profiles/loopback.xml"
 kill -TERM "$daemon"; wait "$daemon" 2>/dev/null; daemon=
 
-# 7. --require-security with a profile that has no security: the daemon refuses to start.
+# 8. --require-security with a profile that has no security: the daemon refuses to start.
 rc=0
 timeout 20 "$contimod" --domain "$domain" --require-security --stats-s 0 >"$log" 2>&1 || rc=$?
 if [[ $rc != 0 ]] && grep -q "refusing to run unsecured" "$log"; then

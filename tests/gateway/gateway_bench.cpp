@@ -84,21 +84,34 @@ int main(int argc, char** argv) {
       failed += !r || r->status != 200;
     }
   }
-  const Stats d = stats(over_dds), h = stats(over_http);
+  // The HTTP hop alone: as many requests the gateway answers without the daemon (/healthz).
+  std::vector<double> hop;
+  for (int k = 0; k < requests; ++k) {
+    const auto t0 = Clock::now();
+    const auto r = http->Get("/healthz");
+    hop.push_back(since_us(t0));
+    failed += !r || r->status != 200;
+  }
+  const Stats d = stats(over_dds), h = stats(over_http), o = stats(hop);
   std::printf("ik round trip, %d sequential calls each, CDR circle C1 targets, one client, keep-alive HTTP\n", requests);
   std::printf("  DDS  (client library)   p50 %7.1f us  p90 %7.1f us  p99 %7.1f us  mean %7.1f us\n", d.p50, d.p90, d.p99, d.mean);
   std::printf("  HTTP (contimo-gateway)  p50 %7.1f us  p90 %7.1f us  p99 %7.1f us  mean %7.1f us\n", h.p50, h.p90, h.p99, h.mean);
+  std::printf("  HTTP hop alone (healthz) p50 %7.1f us  p90 %7.1f us  p99 %7.1f us  mean %7.1f us\n", o.p50, o.p90, o.p99, o.mean);
   std::printf("  ratio HTTP / DDS        p50 %.2f  mean %.2f  (failed calls: %d)\n", h.p50 / d.p50, h.mean / d.mean, failed);
-  // The gateway's own view: its ik handler's mean time (DDS call included), from its latency histogram.
+  // The gateway's own view, from its histograms: its ik handler (parse, daemon call, JSON) and, inside it, the
+  // daemon call alone (the same DDS round trip as the client library's above, made from the gateway).
   if (auto m = http->Get("/metrics"); m && m->status == 200) {
-    auto value = [&](const std::string& name) {
-      const auto at = m->body.find(name + "{operation=\"ik\"} ");
-      return at == std::string::npos ? 0.0 : std::atof(m->body.c_str() + at + name.size() + 17);
+    auto mean_us = [&](const std::string& name) {
+      auto value = [&](const std::string& series) {
+        const std::string key = series + "{operation=\"ik\"} ";
+        const auto at = m->body.find(key);
+        return at == std::string::npos ? 0.0 : std::atof(m->body.c_str() + at + key.size());
+      };
+      const double n = value(name + "_count");
+      return n > 0 ? 1e6 * value(name + "_sum") / n : 0.0;
     };
-    const double n = value("contimo_gateway_http_request_duration_seconds_count");
-    if (n > 0)
-      std::printf("  in the gateway's handler (parse, DDS call, JSON): mean %.1f us over %.0f requests\n",
-                  1e6 * value("contimo_gateway_http_request_duration_seconds_sum") / n, n);
+    std::printf("  in the gateway (means, warm-up included): ik handler %.1f us, of which the daemon call %.1f us\n",
+                mean_us("contimo_gateway_http_request_duration_seconds"), mean_us("contimo_gateway_daemon_call_duration_seconds"));
   }
 
   // The page streams' cost to the daemon's other clients: DDS ik p50 without, with `streams` open, without.

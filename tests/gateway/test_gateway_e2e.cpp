@@ -44,7 +44,7 @@ class GatewayE2E : public ::testing::Test {
     domain_ = contimo::test_support::feature_domain();
     daemon_ = std::make_unique<Daemon>(domain_);
     ASSERT_TRUE(daemon_->answers());
-    gateway_ = std::make_unique<Gateway>(domain_, "main", std::vector<std::string>{"--max-body 4096"});
+    gateway_ = std::make_unique<Gateway>(domain_, "main", std::vector<std::string>{"--max-body 16384"});
     ASSERT_GT(gateway_->port(), 0) << gateway_->output();
     ASSERT_TRUE(gateway_->ready());
   }
@@ -177,11 +177,17 @@ TEST_F(GatewayE2E, BadRequestsAreAnsweredWithAMessage) {
     const std::string text = b.contains("error") ? b["error"].get<std::string>() : b.dump();
     EXPECT_NE(text.find(c.says), std::string::npos) << r->body;
   }
-  // Over --max-body (4096 here): 413 before the body is read, with a message.
-  auto big = http_->Post("/v1/ik", std::string(8192, ' '), "application/json");
+  // Over --max-body (16384 here): 413 before the body is read, with a message.
+  auto big = http_->Post("/v1/ik", std::string(20000, ' '), "application/json");
   ASSERT_TRUE(big);
   EXPECT_EQ(big->status, 413);
-  EXPECT_NE(body_of(big)["error"].get<std::string>().find("over the limit of 4096 bytes"), std::string::npos) << big->body;
+  EXPECT_NE(body_of(big)["error"].get<std::string>().find("over the limit of 16384 bytes"), std::string::npos) << big->body;
+  // A form-encoded body over 8 KiB (curl -d's default type) is refused by the HTTP library itself, even within
+  // --max-body: the message says how to send JSON instead. 
+  auto form = http_->Post("/v1/ik", std::string(2048, 'x') + "=" + std::string(8192, 'y'), "application/x-www-form-urlencoded");
+  ASSERT_TRUE(form);
+  EXPECT_EQ(form->status, 413);
+  EXPECT_NE(body_of(form)["error"].get<std::string>().find("Content-Type: application/json"), std::string::npos) << form->body;
   auto none = http_->Get("/v1/nothing");
   ASSERT_TRUE(none);
   EXPECT_EQ(none->status, 404);
