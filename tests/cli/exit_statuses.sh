@@ -9,7 +9,9 @@ programs=("$contimo" "$contimod" "$load" "$pnp" "$worker")
 [ -n "$gateway" ] && programs+=("$gateway")
 failures=0
 unset CONTIMO_DOMAIN ROS_DOMAIN_ID
-# A domain where no daemon runs: 160..229, chosen by pid as the feature tests do (none is started here).
+# A domain where no daemon runs: 1..9, on which no test starts one (tests/service/support/daemon.hpp,
+# empty_domain()); and one for the daemon this script starts: 160..229, chosen by pid as the feature tests do.
+empty=$((1 + $$ % 9))
 domain=$((160 + $$ % 70))
 # expect STATUS COMMAND...: runs it (output to the log only) and compares its exit status.
 expect() {
@@ -50,14 +52,14 @@ expect 3 "$contimod" --robot-dir /nonexistent --domain "$domain" --log-level off
 expect 3 "$worker" --robot-dir /nonexistent </dev/null
 [ -n "$gateway" ] && expect 2 "$gateway" --listen nocolon
 # 4: no daemon on this domain.
-expect 4 "$contimo" --domain "$domain" --timeout 0.3 ping
-expect 4 "$contimo" --domain "$domain" --timeout 0.3 status
-expect 4 "$contimo" --domain "$domain" --timeout 0.3 ik --robot cdr --position 0.075,0,-0.175
-expect 4 "$contimo" --domain "$domain" --timeout 0.3 plan --robot cdr --line 0,0,-0.2:0.05,0,-0.2
-expect 4 "$pnp" --domain "$domain" --timeout 0.3
+expect 4 "$contimo" --domain "$empty" --timeout 0.3 ping
+expect 4 "$contimo" --domain "$empty" --timeout 0.3 status
+expect 4 "$contimo" --domain "$empty" --timeout 0.3 ik --robot cdr --position 0.075,0,-0.175
+expect 4 "$contimo" --domain "$empty" --timeout 0.3 plan --robot cdr --line 0,0,-0.2:0.05,0,-0.2
+expect 4 "$pnp" --domain "$empty" --timeout 0.3
 
 # The domain from the environment: CONTIMO_DOMAIN, else ROS_DOMAIN_ID; --domain wins over both.
-other=$((domain < 229 ? domain + 1 : 160))
+other=$empty
 CONTIMO_DOMAIN=$domain "$contimod" --log-level warn --stats-s 0 >/dev/null 2>&1 &
 daemon=$!
 expect 0 env ROS_DOMAIN_ID="$domain" "$contimo" --timeout 10 ping

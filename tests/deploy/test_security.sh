@@ -24,7 +24,10 @@ fi
 rm -rf "$work" && mkdir -p "$work"
 pki=$work/pki
 "$root/deploy/security/make-test-pki.sh" "$pki" >/dev/null || { echo "[security] FAIL: make-test-pki.sh" >&2; exit 1; }
-domain=$(( 120 + $$ % 60 ))
+# 120..159: inside the core e2e tests' range, whose tests are all RUN_SERIAL, so none of this run's unsecured
+# daemons can be on it now; the feature tests' 160..229 could be (an unsecured daemon would answer the clients
+# this test expects to be refused).
+domain=$(( 120 + $$ % 40 ))
 log=$work/contimod.log
 daemon=
 gateway_pid=

@@ -340,8 +340,8 @@ TEST_F(GatewayE2E, TokenIsRequiredWhenGiven) {
 }
 
 TEST(GatewayWithoutDaemon, AnswersServiceUnavailableWithAMessage) {
-  // This process's own feature domain, on which it starts no daemon (each test runs in a process of its own).
-  const int empty = contimo::test_support::feature_domain();
+  // A domain no test starts a daemon on (support/daemon.hpp).
+  const int empty = contimo::test_support::empty_domain();
   Gateway g(empty, "down", {"--timeout 0.5"});
   ASSERT_GT(g.port(), 0) << g.output();
   auto c = g.http();

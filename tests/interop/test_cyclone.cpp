@@ -120,8 +120,8 @@ TEST_F(CycloneInterop, ReadsTheStatusTopic) {
 }
 
 TEST(CycloneInteropNoDaemon, ExitStatusesForAMissingDaemonAndBadUsage) {
-  // No daemon on this domain (the pid-chosen one, nothing started): unavailable is 4.
-  const int d = contimo::test_support::feature_domain();
+  // No daemon on this domain (support/daemon.hpp: no test starts one there): unavailable is 4.
+  const int d = contimo::test_support::empty_domain();
   const CommandOutput o = run_command(std::string(CYCLONE_CLIENT_PATH) + " --domain " + std::to_string(d) +
                                       " --timeout 0.3 ping 2>/dev/null");
   EXPECT_EQ(o.status, 4);

@@ -26,7 +26,8 @@ if(TARGET contimo)
   set_tests_properties(cli.kinetostatic_ik_json PROPERTIES PASS_REGULAR_EXPRESSION "\"model\":\"kinetostatic\".*\"status\":\"ok\".*\"tip_wrench\"")
   # Over the daemon (test_e2e_kinetostatic compares it with --local); with no daemon: a clear error, not a stall.
   if(CONTIMO_BUILD_SERVICE)
-    add_test(NAME cli.kinetostatic_without_daemon COMMAND contimo --domain 231 --timeout 0.5 ik --robot cdr
+    # Domain 9: no test starts a daemon there (tests/service/support/daemon.hpp, empty_domain()).
+    add_test(NAME cli.kinetostatic_without_daemon COMMAND contimo --domain 9 --timeout 0.5 ik --robot cdr
              --position 0.075,0,-0.175 --model kinetostatic)
     set_tests_properties(cli.kinetostatic_without_daemon PROPERTIES PASS_REGULAR_EXPRESSION "contimod: timeout" TIMEOUT 20)
   else()

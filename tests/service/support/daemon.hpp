@@ -34,6 +34,10 @@ inline int test_domain(int first, int count) { return first + static_cast<int>(g
 inline int core_domain() { return test_domain(10, 150); }
 //! 160..229: the feature e2e tests (constrained, churn, wire compatibility), clear of core_domain()'s range.
 inline int feature_domain() { return test_domain(160, 70); }
+//! 1..9: domains on which no test ever starts a daemon, for the checks that need none there (unavailable,
+//! timeout, 503). A test's own feature_domain() is not that: with ctest -j, another feature test process may
+//! have the same pid remainder and a daemon on it.
+inline int empty_domain() { return test_domain(1, 9); }
 
 //! Client options on `domain`. The empty profile is the default one, the loopback-only profile
 //! (contimo_wire/profile.hpp): every DDS participant in the tests uses it, as the daemons do (no --profile).
