@@ -1,6 +1,8 @@
 # The SDK: `cmake --install` puts the libraries, their public headers, the IDL and a CMake package in the prefix,
 # so an application outside this tree writes find_package(contimo 0.2 CONFIG REQUIRED) and links contimo::client
 # (or contimo::solver and a feature library for in-process solving). examples/consumer/ is such an application.
+# Everything here is the install component "dev" (the contimo-dev Debian package, cmake/ContimoPackage.cmake);
+# the programs and data are "runtime", the default component set in the top-level CMakeLists.txt.
 include(CMakePackageConfigHelpers)
 
 # Exported as contimo::<name>, the names the tree's own aliases use. Only what this configuration built.
@@ -16,26 +18,26 @@ foreach(pair solver:solver trajectory:trajectory kinetostatic:kinetostatic works
   endif()
 endforeach()
 install(TARGETS ${contimo_sdk_targets} EXPORT contimoTargets
-        ARCHIVE DESTINATION lib LIBRARY DESTINATION lib INCLUDES DESTINATION include)
+        ARCHIVE DESTINATION lib COMPONENT dev LIBRARY DESTINATION lib COMPONENT dev INCLUDES DESTINATION include)
 
 # Public headers: one include/ tree (contimo/, contimo_idl/, contimo_wire/, contimo_client/).
-install(DIRECTORY solver/include/ DESTINATION include)
+install(DIRECTORY solver/include/ DESTINATION include COMPONENT dev)
 foreach(dir trajectory kinetostatic constrained calibration)
   if(TARGET contimo_${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/solver/${dir}/include)
-    install(DIRECTORY solver/${dir}/include/ DESTINATION include)
+    install(DIRECTORY solver/${dir}/include/ DESTINATION include COMPONENT dev)
   endif()
 endforeach()
 if(TARGET contimo_client)
-  install(DIRECTORY idl/include/ idl/wire/include/ clients/lib/include/ DESTINATION include)
+  install(DIRECTORY idl/include/ idl/wire/include/ clients/lib/include/ DESTINATION include COMPONENT dev)
   set(contimo_gen_dir ${CMAKE_BINARY_DIR}/idl/generated)  # idl/CMakeLists.txt generates there
   install(FILES ${contimo_gen_dir}/contimo.h ${contimo_gen_dir}/contimoPubSubTypes.h
-          DESTINATION include/contimo_idl/generated)
+          DESTINATION include/contimo_idl/generated COMPONENT dev)
   # The wire contract, for applications that generate their own types (another DDS vendor: clients/cyclone/).
-  install(FILES idl/contimo.idl DESTINATION share/contimo/idl)
+  install(FILES idl/contimo.idl DESTINATION share/contimo/idl COMPONENT dev)
 endif()
 
 set(contimo_cmake_dir lib/cmake/contimo)
-install(EXPORT contimoTargets NAMESPACE contimo:: FILE contimoTargets.cmake DESTINATION ${contimo_cmake_dir})
+install(EXPORT contimoTargets NAMESPACE contimo:: FILE contimoTargets.cmake DESTINATION ${contimo_cmake_dir} COMPONENT dev)
 if(TARGET contimo_constrained)
   set(CONTIMO_SDK_HAS_CONSTRAINED ON)
 else()
@@ -57,4 +59,4 @@ configure_package_config_file(cmake/contimoConfig.cmake.in ${CMAKE_CURRENT_BINAR
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/contimoConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/contimoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/contimoConfigVersion.cmake
-        DESTINATION ${contimo_cmake_dir})
+        DESTINATION ${contimo_cmake_dir} COMPONENT dev)

@@ -45,31 +45,19 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# --- the base: debootstrapped from the archive apt already uses (no registry here) ------------------------------
-if ! podman image exists "$base"; then
-  mirror=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null)
-  [[ -n $mirror ]] || mirror=$(awk '$1 == "deb" && $2 !~ /security/ {print $2; exit}' /etc/apt/sources.list 2>/dev/null)
-  mirror=${mirror:-http://deb.debian.org/debian}
-  rootfs=$(mktemp -d /tmp/contimo-rootfs.XXXXXX)
-  say "building the base $base from $mirror (debootstrap, ~35 s)"
-  if debootstrap --variant=minbase bookworm "$rootfs" "$mirror" >/tmp/contimo-debootstrap.$$.log 2>&1 &&
-     tar -C "$rootfs" -c . | podman import - "$base" >/dev/null; then
-    built_base=1
-  else
-    tail -5 /tmp/contimo-debootstrap.$$.log
-    rm -rf "$rootfs"
-    skip "cannot build a base image (debootstrap/podman import failed)"
-  fi
-  rm -rf "$rootfs" /tmp/contimo-debootstrap.$$.log
-fi
+# --- the base ------------------------------------------------------------------------------------------------
+source "$here/base_image.sh"
+contimo_base_image "$base" || skip "cannot build a base image (debootstrap/podman import failed)"
 "${run[@]}" --rm "$base" true >/dev/null 2>&1 || skip "podman cannot start a container on this machine"
 
 # --- build ---------------------------------------------------------------------------------------------------
+version=$(sed -n 's/^project(contimo VERSION \([0-9.]*\).*/\1/p' "$context/CMakeLists.txt")
+revision=$(git -C "$context" rev-parse HEAD 2>/dev/null || echo unknown)
 say "building $image from $context (compiles contimo: a few minutes)"
 t0=$(date +%s)
 # --layers=false: no intermediate images are left behind; --format docker keeps the HEALTHCHECK.
 if ! podman build --isolation chroot --network host --format docker --layers=false \
-       --build-arg BASE="$base" -f "$context/deploy/container/Containerfile" -t "$image" "$context" \
+       --build-arg BASE="$base" --build-arg CONTIMO_VERSION="$version" --build-arg CONTIMO_REVISION="$revision" -f "$context/deploy/container/Containerfile" -t "$image" "$context" \
        >/tmp/contimo-image-build.$$.log 2>&1; then
   tail -30 /tmp/contimo-image-build.$$.log
   rm -f /tmp/contimo-image-build.$$.log
@@ -84,6 +72,12 @@ base_size=$(podman image inspect --format '{{.Size}}' "$base")
 say "built in $(( $(date +%s) - t0 )) s; image $(( size / 1000000 )) MB (base $(( base_size / 1000000 )) MB)"
 [[ $(podman image inspect --format '{{.Config.User}}' "$image") == contimo ]] || fail "image user is not 'contimo'"
 [[ $(podman image inspect --format '{{.Config.StopSignal}}' "$image") == SIGTERM ]] || fail "STOPSIGNAL is not SIGTERM"
+label() { podman image inspect --format "{{index .Config.Labels \"org.opencontainers.image.$1\"}}" "$image"; }
+[[ $(label version) == "$version" ]] || fail "label org.opencontainers.image.version '$(label version)', not $version"
+[[ $(label revision) == "$revision" ]] || fail "label org.opencontainers.image.revision '$(label revision)', not $revision"
+[[ $(label title) == contimo ]] || fail "no org.opencontainers.image.title label"
+image_version=$("${run[@]}" --rm "$image" contimod --version 2>/dev/null)
+[[ $image_version == "contimod $version" ]] || fail "contimod --version in the image: '$image_version', not 'contimod $version'"
 
 # --- run the daemon with a mounted profile and robot folder ----------------------------------------------------
 # The opt-in shared-memory profile (the default one is UDP only): this also proves SHM across the container

@@ -7,6 +7,7 @@ build=$1
 src=$2
 prefix=$build/sdk-prefix
 out=$build/consumer-build
+source "$(dirname "${BASH_SOURCE[0]}")/consumer_checks.sh"
 rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 test -f "$prefix/share/contimo/idl/contimo.idl"
@@ -38,8 +39,6 @@ daemon=$!
 trap 'kill -KILL $daemon 2>/dev/null || true' EXIT
 output=$("$out/contimo-consumer" "$domain")
 echo "$output"
-grep -q '^ik actuation 0\.3' <<<"$output"
-grep -Eq '^plan samples [1-9][0-9]* duration ' <<<"$output"
-grep -q "^status version $(sed -n 's/^project(contimo VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt") robots 2$" <<<"$output"
+check_consumer_output "$output" "$src"
 kill -TERM $daemon
 wait $daemon
