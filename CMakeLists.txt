@@ -44,6 +44,9 @@ set(contimo_subdir_mode "")
 if(CONTIMO_FUZZ)
   set(contimo_subdir_mode EXCLUDE_FROM_ALL)
 endif()
+# Install rules without a COMPONENT of their own (programs, robots, profiles) belong to "runtime", the contimo
+# Debian package; the SDK's rules (cmake/ContimoInstall.cmake) say "dev" (contimo-dev).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 add_subdirectory(solver ${contimo_subdir_mode})
 if(CONTIMO_BUILD_SERVICE)
   find_package(fastcdr REQUIRED)
@@ -71,4 +74,9 @@ install(DIRECTORY deploy/robots/ DESTINATION share/contimo/robots)
 install(DIRECTORY deploy/profiles/ DESTINATION share/contimo/profiles)
 if(NOT CONTIMO_FUZZ)
   include(ContimoInstall)  # the SDK: libraries, headers, the IDL, find_package(contimo)
+  if(TARGET contimod)
+    include(ContimoSystemd)  # contimod.service
+  endif()
+  include(ContimoManPages)  # man pages from --help (help2man)
+  include(ContimoPackage)  # CPack: the contimo and contimo-dev Debian packages
 endif()

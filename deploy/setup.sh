@@ -53,6 +53,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   procps iproute2 ccache
   libcpp-httplib-dev prometheus  # contimo-gateway's HTTP server; promtool checks its /metrics
+  help2man python3  # man pages from --help (cmake/ContimoManPages.cmake); tests/deploy/systemd.sh's listener
 )
 # The browser test (tests/browser, label browser, part of `test`): Debian's Chromium, and Node.js with npm for
 # puppeteer-core (installed by the test itself with `npm ci` from its committed lock file). A Node.js installed
