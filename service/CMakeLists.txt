@@ -16,7 +16,8 @@ contimo_target_options(contimo_service_core)
 
 # contimod: the daemon.
 add_library(contimo_daemon STATIC daemon/dds_service.cpp daemon/reply_router.cpp daemon/announcer.cpp
-                           daemon/json_log.cpp)
+                           daemon/json_log.cpp daemon/sd_notify.cpp
+                           daemon/dds_log.cpp)
 target_include_directories(contimo_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)
 target_link_libraries(contimo_daemon PUBLIC contimo_service_core spdlog::spdlog)
 contimo_target_options(contimo_daemon)

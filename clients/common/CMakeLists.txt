@@ -14,3 +14,8 @@ if(CONTIMO_BUILD_SERVICE)
   contimo_target_options(contimo_status_json)
   add_library(contimo::status_json ALIAS contimo_status_json)
 endif()
+
+# Reading an input file or "-" (standard input): contimo plan --spec, contimo-pick-and-place --jobs. Header only.
+add_library(contimo_text_input INTERFACE)
+target_include_directories(contimo_text_input INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(contimo::text_input ALIAS contimo_text_input)

@@ -1,7 +1,8 @@
 add_library(contimo_cli_core STATIC text_util.cpp format.cpp local_backend.cpp cmd_plan.cpp svg_plot.cpp svg_panel.cpp)
 # The JSON it prints is contimo_json_output's (clients/common), shared with the HTTP gateway.
 target_include_directories(contimo_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajectory contimo::json_output CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajectory contimo::json_output contimo::text_input CLI11::CLI11
+                                       PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_cli_core)
 # Workspace and constrained-IK commands (cmd_workspace.cpp, cmd_constrained.cpp).
 target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp local_solvers.cpp cmd_design.cpp)

@@ -1,7 +1,6 @@
 // `contimo evaluate` (ISO 9283 pose accuracy and repeatability, path accuracy) and `contimo backlash` (eq. 10).
 #include <chrono>
 #include <iostream>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "backend.hpp"
@@ -152,7 +151,7 @@ int run_backlash(const CalibrationCommands& c, const RobotChoice& choice) {
     std::cerr << "\ncontimo: backlash cancelled\n";
     return 130;
   }
-  if (isatty(STDERR_FILENO)) std::cerr << "\n";
+  end_progress_line();
   write_text(c.out, backlash_csv(map));
   const std::string svg = svg_beside(c.out);
   write_text(svg, backlash_svg(robot + " backlash error (eq. 10)", map));

@@ -1,7 +1,6 @@
 // `contimo calibrate` and `contimo calibrate-sample`.
 #include <chrono>
 #include <ctime>
-#include <unistd.h>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -141,7 +140,7 @@ int run_calibrate(const CalibrationCommands& c, const RobotChoice& choice) {
     std::cerr << "\ncontimo: calibrate cancelled\n";
     return 130;
   }
-  if (isatty(STDERR_FILENO)) std::cerr << "\n";
+  end_progress_line();
   const json& report = result.at("report");
   const bool ok = report.at("status") == "ok";
   if (ok) {

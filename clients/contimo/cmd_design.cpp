@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "cmd_calibration.hpp"
 #include "contimo/design_study.hpp"
@@ -242,7 +241,7 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
     progress_line(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, t);
   });
   progress_line(1.0, r.elapsed_s);
-  if (isatty(2)) std::fprintf(stderr, "\n");
+  end_progress_line();
   if (r.status == Status::cancelled) {
     std::fprintf(stderr, "contimo: design study cancelled (%s)\n", r.message.c_str());
     return 130;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "contimo_cli/text_input.hpp"
 #include "svg_plot.hpp"
 #include "text_util.hpp"
 
@@ -40,14 +41,11 @@ std::pair<Vec3, Vec3> two_poses(const std::string& option, const std::string& te
 MotionSpec build_spec(const PlanOptions& o) {
   MotionSpec spec;
   if (!o.spec_file.empty()) {
-    std::ifstream in(o.spec_file);
-    if (!in) throw std::runtime_error(o.spec_file + ": cannot be opened");
-    std::stringstream buf;
-    buf << in.rdbuf();
+    const std::string text = cli::read_text_input(o.spec_file);
     try {
-      spec = parse_motion_spec(buf.str());
+      spec = parse_motion_spec(text);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(o.spec_file + ": " + e.what());
+      throw std::runtime_error(cli::input_name(o.spec_file) + ": " + e.what());
     }
   }
   for (const std::string& l : o.lines) {
@@ -115,7 +113,7 @@ MotionSpec plan_spec(const PlanOptions& o) { return build_spec(o); }
 
 CLI::App* add_plan_command(CLI::App& app, PlanOptions& o) {
   auto* plan = app.add_subcommand("plan", "Plan a checked trajectory (trapezoidal profiles, 20 ms samples)");
-  plan->add_option("--spec", o.spec_file, "Motion spec file (JSON; format in the README)");
+  plan->add_option("--spec", o.spec_file, "Motion spec file (JSON; format in the README; - reads standard input)");
   plan->add_option("--line", o.lines, "FROM:TO, each x,y,z (cdr, m) or x,y,phi (planar); repeat for a polyline");
   plan->add_option("--circle", o.circle, "cx,cy,r: a full circle [m] at --third");
   plan->add_option("--third", o.third, "Third coordinate of --circle: cdr z [m], planar phi [rad]")->capture_default_str();

@@ -10,6 +10,7 @@
 
 #include "contimo/workspace.hpp"
 #include "contimo_cli/json_output.hpp"
+#include "stop_signal.hpp"
 
 namespace contimo::cli {
 namespace {
@@ -28,12 +29,7 @@ void install_sigint() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
 }
 
-void progress_bar(const WorkspaceProgress& p) {
-  const int width = 30, filled = static_cast<int>(p.fraction() * width + 0.5);
-  std::fprintf(stderr, "\r[%.*s%.*s] %3d%%  %.1f s", filled, "##############################", width - filled,
-               "------------------------------", static_cast<int>(p.fraction() * 100 + 0.5), p.elapsed_s);
-  std::fflush(stderr);
-}
+void progress_bar(const WorkspaceProgress& p) { progress_line(p.fraction(), p.elapsed_s); }
 
 std::string svg_path(const std::string& csv) {
   const auto dot = csv.rfind('.');
@@ -78,7 +74,7 @@ int run_workspace(Backend& backend, const std::string& robot, const WorkspaceOpt
     req.interference = inter;
     WorkspaceResult w = local ? analyse_workspace(*model, req, &g_interrupted, progress_bar)
                               : backend.workspace(robot, req, progress_bar, &g_interrupted);
-    std::fprintf(stderr, "\n");
+    end_progress_line();
     if (g_interrupted.load()) {
       std::fprintf(stderr, "contimo: workspace cancelled (Ctrl-C)\n");
       return 130;

@@ -31,4 +31,8 @@ void progress_line(double fraction, double elapsed_s) {
   std::fflush(stderr);
 }
 
+void end_progress_line() {
+  if (isatty(STDERR_FILENO)) std::fputc('\n', stderr);
+}
+
 }  // namespace contimo::cli

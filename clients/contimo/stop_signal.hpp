@@ -10,5 +10,7 @@ namespace contimo::cli {
 std::atomic<bool>& stop_requested();
 //! A progress bar on stderr when it is a terminal (scripts and tests read stdout and keep a clean stderr).
 void progress_line(double fraction, double elapsed_s);
+//! Ends the progress bar's line (nothing when stderr is not a terminal: no bar was drawn).
+void end_progress_line();
 
 }  // namespace contimo::cli

@@ -4,7 +4,7 @@ target_link_libraries(contimo_pnp PUBLIC contimo::trajectory PRIVATE nlohmann_js
 contimo_target_options(contimo_pnp)
 
 add_executable(contimo-pick-and-place main.cpp)
-target_link_libraries(contimo-pick-and-place PRIVATE contimo_pnp CLI11::CLI11)
+target_link_libraries(contimo-pick-and-place PRIVATE contimo_pnp contimo::text_input CLI11::CLI11)
 target_compile_definitions(contimo-pick-and-place PRIVATE CONTIMO_PNP_EXAMPLE="${CMAKE_CURRENT_SOURCE_DIR}/jobs.example.json")
 contimo_target_options(contimo-pick-and-place)
 install(TARGETS contimo-pick-and-place RUNTIME DESTINATION bin)

@@ -7,6 +7,7 @@
 #include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "contimo/robot_registry.hpp"
+#include "contimo_cli/text_input.hpp"
 #include "scheduler.hpp"
 #ifdef CONTIMO_WITH_DDS
 #include "dds_planner.hpp"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   int domain = 0;
   std::string profile;
   double timeout_s = 5.0;
-  app.add_option("--jobs", jobs_file, "Job list (JSON; see clients/pick_and_place/README.md)")->capture_default_str();
+  app.add_option("--jobs", jobs_file, "Job list (JSON; see clients/pick_and_place/README.md; - reads standard input)")->capture_default_str();
   app.add_option("--in-flight", in_flight, "Plans requested at once")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_flag("--local", local, "Plan in this process instead of asking the contimod daemon");
   app.add_option("--domain", domain, "DDS domain of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
@@ -40,15 +41,12 @@ int main(int argc, char** argv) {
   }
 
   try {
-    std::ifstream in(jobs_file);
-    if (!in) throw std::runtime_error(jobs_file + ": cannot be opened");
-    std::stringstream buf;
-    buf << in.rdbuf();
+    const std::string text = contimo::cli::read_text_input(jobs_file);
     pnp::JobList list;
     try {
-      list = pnp::parse_jobs(buf.str());
+      list = pnp::parse_jobs(text);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(jobs_file + ": " + e.what());
+      throw std::runtime_error(contimo::cli::input_name(jobs_file) + ": " + e.what());
     }
     pnp::Schedule s;
     if (local) {

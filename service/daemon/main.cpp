@@ -9,8 +9,10 @@
 
 #include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
+#include "dds_log.hpp"
 #include "dds_service.hpp"
 #include "json_log.hpp"
+#include "sd_notify.hpp"
 
 namespace {
 
@@ -99,6 +101,7 @@ int main(int argc, char** argv) {
   }
 
   setup_logging(log_level, log_format);
+  contimo::service::route_fastdds_log_to_spdlog();  // before the profile is loaded: its parser logs too
   c.engine.default_deadline = std::chrono::microseconds(static_cast<int64_t>(deadline_ms * 1000.0));
   c.engine.warm_cache_idle = std::chrono::milliseconds(static_cast<int64_t>(idle_s * 1000.0));
   c.engine.test_solve_delay = std::chrono::microseconds(static_cast<int64_t>(test_delay_us));
@@ -119,6 +122,7 @@ int main(int argc, char** argv) {
     service = std::make_unique<contimo::service::DdsService>(c);
     service->start();
   } catch (const std::exception& e) {
+    contimo::service::finish_fastdds_log();  // the parser's reasons first
     spdlog::critical("cannot start: {}", e.what());
     return contimo::exit_status::robot;  // the robot directory (or the profile) could not be loaded
   }
@@ -131,11 +135,13 @@ int main(int argc, char** argv) {
                c.engine.warm_cache_capacity, service->engine().ipopt_workers(),
                c.engine.allow_fault_injection ? " (FAULT INJECTION ON)" : "", c.engine.jobs.max_running);
   std::cout << "contimod ready" << std::endl;  // one line for scripts that wait for start-up
+  contimo::service::notify_service_manager("READY=1");  // the same moment for systemd (Type=notify)
 
   int sig = 0;
   for (;;) {
     sigwait(&signals, &sig);
     if (sig != SIGHUP) break;
+    contimo::service::notify_service_manager("RELOADING=1");
     // On this thread, off the request path: requests keep being admitted (under the old set until the swap).
     const auto t0 = std::chrono::steady_clock::now();
     const auto reload = service->engine().reload_robots();
@@ -148,7 +154,9 @@ int main(int argc, char** argv) {
     else
       spdlog::error("SIGHUP: robot reload failed, still serving the previous robots=[{}]: {} (failed reloads: {})",
                     names, reload.message, service->engine().robot_reload_failures());
+    contimo::service::notify_service_manager("READY=1");
   }
+  contimo::service::notify_service_manager("STOPPING=1");
   spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
   // SIGTERM always ends the process within 2 s. Fast DDS 2.9.1 can hang in its teardown (a reader that never
   // acknowledges: StatefulWriter::check_acked_status against delete_datareader); what is left then is only
@@ -162,6 +170,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   service->stop();
   service.reset();
+  contimo::service::finish_fastdds_log();
   spdlog::info("stopped in {:.0f} ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }

@@ -6,3 +6,9 @@ add_test(NAME cli.exit_statuses
                  $<TARGET_FILE:contimo-ipopt-worker> $<$<TARGET_EXISTS:contimo-gateway>:$<TARGET_FILE:contimo-gateway>>)
 set_tests_properties(cli.exit_statuses PROPERTIES LABELS "cli;service" TIMEOUT 60
                      ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+# "-" for standard input, the progress bar on a terminal only, CONTIMO_PROFILE (tests/cli/unix_input.sh). ~3 s.
+add_test(NAME cli.unix_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unix_input.sh $<TARGET_FILE:contimo> $<TARGET_FILE:contimo-pick-and-place>
+                 $<TARGET_FILE:contimod> ${CMAKE_CURRENT_BINARY_DIR}/unix_input)
+set_tests_properties(cli.unix_input PROPERTIES LABELS "cli;service" TIMEOUT 60
+                     ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")

@@ -278,3 +278,7 @@ add_test(NAME service.OneShotClients
                  $<TARGET_FILE:contimo-load>)
 set_tests_properties(service.OneShotClients PROPERTIES LABELS service TIMEOUT 180 RUN_SERIAL TRUE
                      ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+# Fast DDS's own log messages through contimod's logger (--log-format json: JSON only). ~1 s.
+add_test(NAME service.fastdds_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fastdds_log.sh $<TARGET_FILE:contimod>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/fastdds_log)
+set_tests_properties(service.fastdds_log PROPERTIES LABELS service TIMEOUT 60)
