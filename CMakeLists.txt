@@ -34,6 +34,8 @@ include(ContimoTargetOptions)
 # Where the shipped robot descriptions live when running from the build tree.
 set(CONTIMO_SOURCE_ROBOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/robots)
 set(CONTIMO_SOURCE_PROFILE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/profiles)
+# The Debian packages' prefix (cmake/ContimoPackage.cmake); the SDK's libraries look for the profiles there too.
+set(CONTIMO_PACKAGE_PREFIX /usr)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

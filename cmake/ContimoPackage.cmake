@@ -10,7 +10,7 @@ set(CPACK_PACKAGE_NAME contimo)
 set(CPACK_PACKAGE_VENDOR "contimo")
 set(CPACK_PACKAGE_CONTACT "contimo maintainers <contimo@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "DDS motion service for parallel continuum robots")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_PACKAGING_INSTALL_PREFIX ${CONTIMO_PACKAGE_PREFIX})
 # The packages are for deployment: stripped, like the container image (the build tree keeps the debug info).
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEB_COMPONENT_INSTALL ON)

@@ -46,5 +46,7 @@ if(CONTIMO_FUZZ)
 else()
   target_link_libraries(contimo_wire PUBLIC contimo::kinetostatic)
 endif()
-target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
+target_compile_definitions(contimo_wire PRIVATE CONTIMO_SOURCE_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}"
+                           CONTIMO_INSTALL_PROFILE_DIR="${CMAKE_INSTALL_PREFIX}/share/contimo/profiles"
+                           CONTIMO_PACKAGE_PROFILE_DIR="${CONTIMO_PACKAGE_PREFIX}/share/contimo/profiles")
 contimo_target_options(contimo_wire)

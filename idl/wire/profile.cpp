@@ -51,7 +51,13 @@ std::string default_profile_path() {
     const fs::path installed = exe.parent_path().parent_path() / "share/contimo/profiles/loopback.xml";
     if (fs::exists(installed, ec)) return installed.string();
   }
-  return std::string(CONTIMO_SOURCE_PROFILE_DIR) + "/loopback.xml";
+  // A program built on the installed SDK lives elsewhere: the source tree (this build's), then the profiles of
+  // the prefixes the SDK can be installed to (cmake --install's, the Debian package's /usr).
+  for (const char* dir : {CONTIMO_SOURCE_PROFILE_DIR, CONTIMO_INSTALL_PROFILE_DIR, CONTIMO_PACKAGE_PROFILE_DIR}) {
+    const fs::path candidate = fs::path(dir) / "loopback.xml";
+    if (fs::exists(candidate, ec)) return candidate.string();
+  }
+  return std::string(CONTIMO_SOURCE_PROFILE_DIR) + "/loopback.xml";  // named in the "not found" error
 }
 
 std::string AppliedProfile::describe() const {

@@ -32,16 +32,32 @@ say "built $(basename "$runtime_deb") ($(( $(stat -c %s "$runtime_deb") / 1000 )
 runtime_depends=$(dpkg-deb -f "$runtime_deb" Depends)
 dev_depends=$(dpkg-deb -f "$dev_deb" Depends)
 say "contimo Depends: $runtime_depends"
-for lib in libfastrtps2.9 libfastcdr1 coinor-libipopt1v5 libceres3 libspdlog1.10; do
+# (Ceres links statically: its own dependencies, glog and SuiteSparse, appear instead.)
+for lib in libfastrtps2.9 libfastcdr1 coinor-libipopt1v5 libspdlog1.10 libgoogle-glog0v6; do
   grep -q "$lib" <<<"$runtime_depends" || die "contimo does not depend on $lib"
 done
 version=$(sed -n 's/^project(contimo VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
 grep -q "contimo (= $version)" <<<"$dev_depends" || die "contimo-dev does not depend on contimo (= $version): $dev_depends"
 # The split: programs and data in contimo, the SDK in contimo-dev, nothing in both.
-dpkg-deb -c "$runtime_deb" | grep -q ' ./usr/bin/contimod$' || die "contimod is not in contimo"
-dpkg-deb -c "$dev_deb" | grep -q ' ./usr/lib/cmake/contimo/contimoConfig.cmake$' || die "no CMake package in contimo-dev"
-dpkg-deb -c "$dev_deb" | grep -q '/usr/bin/' && die "contimo-dev ships programs"
-dpkg-deb -c "$runtime_deb" | grep -qE '/usr/include/|\.a$' && die "contimo ships headers or static libraries"
+runtime_files=$(dpkg-deb -c "$runtime_deb" | awk '{print $NF}')
+dev_files=$(dpkg-deb -c "$dev_deb" | awk '{print $NF}')
+for f in ./usr/bin/contimod ./usr/bin/contimo ./usr/bin/contimo-ipopt-worker ./usr/lib/contimo/libcontimo-local-solvers.so \
+         ./usr/share/contimo/robots/cdr.json ./usr/share/contimo/profiles/loopback.xml \
+         ./usr/lib/systemd/system/contimod.service; do
+  grep -qx "$f" <<<"$runtime_files" || die "$f is not in contimo"
+done
+if command -v help2man >/dev/null; then  # the build makes man pages only with help2man
+  grep -qx ./usr/share/man/man1/contimod.1.gz <<<"$runtime_files" || die "no man page contimod.1.gz in contimo"
+fi
+for f in ./usr/lib/cmake/contimo/contimoConfig.cmake ./usr/include/contimo_client/client.hpp \
+         ./usr/share/contimo/idl/contimo.idl ./usr/lib/libcontimo_client.a; do
+  grep -qx "$f" <<<"$dev_files" || die "$f is not in contimo-dev"
+done
+grep -q '^./usr/bin/' <<<"$dev_files" && die "contimo-dev ships programs"
+grep -qE '^./usr/include/|\.a$' <<<"$runtime_files" && die "contimo ships headers or static libraries"
+# The unit names the packaged contimod.
+dpkg-deb --fsys-tarfile "$runtime_deb" | tar -xO ./usr/lib/systemd/system/contimod.service >"$work/contimod.service"
+grep -qx 'ExecStart=/usr/bin/contimod $CONTIMOD_OPTIONS' "$work/contimod.service" || die "the packaged unit's ExecStart: $(grep ExecStart "$work/contimod.service")"
 
 # --- the consumer, from the unpacked contimo-dev (and nothing of this tree) ------------------------------------
 dpkg-deb -x "$dev_deb" "$work/root"
@@ -51,6 +67,7 @@ cmake -S "$src/examples/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work
       -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >"$work/consumer.log" 2>&1 &&
   cmake --build "$work/consumer" -j2 >>"$work/consumer.log" 2>&1 || { tail -20 "$work/consumer.log"; die "consumer build against contimo-dev"; }
 grep -q "$work/root/usr/lib/cmake/contimo" "$work/consumer/CMakeCache.txt" || die "the consumer did not find the unpacked contimo-dev"
+say "consumer built against the unpacked contimo-dev at $(( $(date +%s) - t_start )) s"
 
 # --- a fresh Debian 12 container ------------------------------------------------------------------------------
 command -v podman >/dev/null || skip "no podman (tests/deploy/test_container.sh installs it)"
@@ -75,7 +92,8 @@ else
 fi
 domain=$((160 + $$ % 70))
 t_container=$(date +%s)
-podman --runtime runc run --rm --name "$name" --network host --ulimit nofile=1024:1024 "${mounts[@]}" \
+podman --runtime runc run --rm --name "$name" --network host --ulimit nofile=1024:1024 --ulimit nproc=4096:4096 \
+       "${mounts[@]}" \
        -e DOMAIN="$domain" -e VERSION="$version" "$base" bash -euo pipefail -c "
   export DEBIAN_FRONTEND=noninteractive
   $update >/dev/null

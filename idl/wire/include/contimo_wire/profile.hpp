@@ -7,7 +7,8 @@
 namespace contimo::wire {
 
 //! The loopback profile: $CONTIMO_PROFILE if set, else share/contimo/profiles/loopback.xml beside the
-//! executable's prefix, else the source tree's deploy/profiles/loopback.xml.
+//! executable's prefix, else the source tree's deploy/profiles/loopback.xml, else the one of the install prefix
+//! or of the Debian package (/usr): where a program built on the installed SDK finds it.
 std::string default_profile_path();
 
 //! What load_profile applied.
