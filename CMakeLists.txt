@@ -34,6 +34,8 @@ include(ContimoTargetOptions)
 # Where the shipped robot descriptions live when running from the build tree.
 set(CONTIMO_SOURCE_ROBOT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/robots)
 set(CONTIMO_SOURCE_PROFILE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/deploy/profiles)
+# The Debian packages' prefix (cmake/ContimoPackage.cmake); the SDK's libraries look for the profiles there too.
+set(CONTIMO_PACKAGE_PREFIX /usr)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -44,6 +46,9 @@ set(contimo_subdir_mode "")
 if(CONTIMO_FUZZ)
   set(contimo_subdir_mode EXCLUDE_FROM_ALL)
 endif()
+# Install rules without a COMPONENT of their own (programs, robots, profiles) belong to "runtime", the contimo
+# Debian package; the SDK's rules (cmake/ContimoInstall.cmake) say "dev" (contimo-dev).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 add_subdirectory(solver ${contimo_subdir_mode})
 if(CONTIMO_BUILD_SERVICE)
   find_package(fastcdr REQUIRED)
@@ -71,4 +76,9 @@ install(DIRECTORY deploy/robots/ DESTINATION share/contimo/robots)
 install(DIRECTORY deploy/profiles/ DESTINATION share/contimo/profiles)
 if(NOT CONTIMO_FUZZ)
   include(ContimoInstall)  # the SDK: libraries, headers, the IDL, find_package(contimo)
+  if(TARGET contimod)
+    include(ContimoSystemd)  # contimod.service
+  endif()
+  include(ContimoManPages)  # man pages from --help (help2man)
+  include(ContimoPackage)  # CPack: the contimo and contimo-dev Debian packages
 endif()
