@@ -50,6 +50,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   coinor-libipopt-dev liblapack-dev libblas-dev libgfortran-12-dev
   libceres-dev
+  libcgal-dev  # the planar paper's alpha-shape workspace (contimo::planar_alpha, design --method alpha)
   libgtest-dev libgmock-dev libbenchmark-dev
   procps iproute2 ccache
   libcpp-httplib-dev prometheus  # contimo-gateway's HTTP server; promtool checks its /metrics

@@ -5,7 +5,7 @@ target_link_libraries(contimo_cli_core PUBLIC contimo::solver contimo::trajector
 contimo_target_options(contimo_cli_core)
 # Workspace and constrained-IK commands (cmd_workspace.cpp, cmd_constrained.cpp).
 target_sources(contimo_cli_core PRIVATE cmd_workspace.cpp cmd_constrained.cpp local_solvers.cpp cmd_design.cpp)
-target_link_libraries(contimo_cli_core PUBLIC contimo::constrained CLI11::CLI11 ${CMAKE_DL_LIBS})
+target_link_libraries(contimo_cli_core PUBLIC contimo::constrained contimo::planar_alpha CLI11::CLI11 ${CMAKE_DL_LIBS})  # planar_alpha: design --method alpha
 
 # Calibration and accuracy commands (cmd_calibration.cpp): calibrate, calibrate-sample, evaluate, backlash.
 target_sources(contimo_cli_core PRIVATE cmd_calibration.cpp cmd_calibrate.cpp cmd_accuracy.cpp calib_svg.cpp stop_signal.cpp)

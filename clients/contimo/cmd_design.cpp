@@ -12,6 +12,7 @@
 
 #include "cmd_calibration.hpp"
 #include "contimo/design_study.hpp"
+#include "contimo/planar_alpha_workspace.hpp"
 #include "stop_signal.hpp"
 #include "svg_panel.hpp"
 
@@ -218,6 +219,12 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
   d->add_option("--csv", o.csv, "Write the table of designs here");
   d->add_option("--svg-dir", o.svg_dir, "Write the pictures into this directory (it must exist)");
   d->add_option("--threads", o.threads, "Designs evaluated at once")->check(CLI::Range(1, 64))->capture_default_str();
+  d->add_option("--method", o.method,
+                "Planar: the workspace by grid cells (IK per cell), or by the planar paper's method: leg point clouds\n"
+                "from 1-degree joint grids, alpha shapes (CGAL) and their intersection")
+      ->check(CLI::IsMember({"grid", "alpha"}))->capture_default_str();
+  d->add_option("--alpha", o.alpha, "Planar, --method alpha: alpha-disk radius [m] (the paper's alpha = 5, in mm)")
+      ->check(CLI::Range(1e-4, 1.0))->capture_default_str();
   d->fallthrough();
   return d;
 }
@@ -237,6 +244,14 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
   req.interference = o.interference == "on";
   req.hold = o.hold == "tube" ? CdrHold::tube_length : CdrHold::translator_length;
   req.threads = o.threads;
+  const bool alpha = o.method == "alpha";
+  if (alpha && base.type != RobotType::planar) throw std::runtime_error("design: --method alpha is for the planar robot");
+  if (alpha) {
+    AlphaWorkspaceRequest a;
+    a.phi = o.phi;
+    a.alpha = o.alpha;
+    req.measure = alpha_shape_measure(a);
+  }
   std::atomic<bool>& stop = stop_requested();
   const DesignStudyResult r = run_design_study(base, req, &stop, [](std::size_t done, std::size_t total, double t) {
     progress_line(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, t);
@@ -255,7 +270,9 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
   const CdrInterference none;
   const CdrInterference& in = cdr ? base.cdr().interference : none;
   std::ostringstream note;
-  note << base.name << ", " << r.designs.size() << " designs, " << req.resolution * 1e3 << " mm cells";
+  note << base.name << ", " << r.designs.size() << " designs, ";
+  if (alpha) note << "alpha shapes (radius " << o.alpha * 1e3 << " mm, 1 deg joint grids)";
+  else note << req.resolution * 1e3 << " mm cells";
   if (cdr)
     note << ", interference " << (req.interference ? (in.structural ? "tubes + structural" : "tubes") : "off")
          << (in.workspace_box ? ", in Omega_initial" : "") << ", holding " << (o.hold == "tube" ? "D" : "2L + D");
@@ -275,6 +292,8 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
       j["hold"] = o.hold == "tube" ? "tube_length" : "translator_length";
     } else {
       j["phi_rad"] = req.phi;
+      j["method"] = alpha ? "alpha_shapes" : "grid";
+      if (alpha) j["alpha_m"] = o.alpha;
     }
     j["designs"] = nlohmann::json::array();
     for (const DesignPoint& d : r.designs) j["designs"].push_back(design_json(r, d));

@@ -20,6 +20,8 @@ struct DesignOptions {
   std::string structural, box;       // on | off; empty: as the robot file says
   std::string csv, svg_dir;
   int threads = 2;
+  std::string method = "grid";       // planar: grid | alpha (the planar paper's alpha shapes)
+  double alpha = 0.005;              // planar, alpha method: alpha-disk radius [m]
 };
 
 CLI::App* add_design_command(CLI::App& app, DesignOptions& options);

@@ -10,7 +10,7 @@ using arrays::get;
 using arrays::put;
 
 CheckKind check_kind(int32_t k) {
-  const int32_t last = static_cast<int32_t>(CheckKind::not_converged);
+  const int32_t last = static_cast<int32_t>(CheckKind::interference);
   return k >= 0 && k <= last ? static_cast<CheckKind>(k) : CheckKind::none;
 }
 

@@ -12,6 +12,12 @@ set_target_properties(contimo_workspace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 contimo_target_options(contimo_workspace)
 find_package(Threads REQUIRED)
 target_link_libraries(contimo_workspace PRIVATE Threads::Threads)
+# Plans check every sample against the CDR's structural interferences (solver/trajectory/src/planner.cpp). A
+# developer build without this folder (CONTIMO_SKIP_FEATURES) plans without that check.
+if(TARGET contimo_trajectory)
+  target_link_libraries(contimo_trajectory PRIVATE contimo::workspace)
+  target_compile_definitions(contimo_trajectory PRIVATE CONTIMO_PLAN_INTERFERENCE=1)
+endif()
 
 # The constrained IK's request and result types (header only, no Ipopt): for the daemon's Ipopt pool, which
 # passes them to its worker processes and never solves in its own.
@@ -35,3 +41,13 @@ contimo_target_options(contimo_constrained)
 add_library(contimo_constrained_internal INTERFACE)
 target_include_directories(contimo_constrained_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(contimo_constrained_internal INTERFACE contimo_constrained contimo_solver_internal PkgConfig::IPOPT)
+
+# The planar paper's alpha-shape workspace (CGAL, header-only; Debian libcgal-dev). Its own library so that only
+# the design command and its tests compile CGAL.
+find_package(CGAL REQUIRED)
+add_library(contimo_planar_alpha src/planar_alpha_workspace.cpp)
+add_library(contimo::planar_alpha ALIAS contimo_planar_alpha)
+target_include_directories(contimo_planar_alpha PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(contimo_planar_alpha PUBLIC contimo::workspace PRIVATE $<BUILD_INTERFACE:contimo_solver_internal> CGAL::CGAL)
+set_target_properties(contimo_planar_alpha PROPERTIES POSITION_INDEPENDENT_CODE ON)
+contimo_target_options(contimo_planar_alpha)

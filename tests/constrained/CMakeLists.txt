@@ -10,8 +10,9 @@ add_executable(contimo_constrained_tests
   test_workspace.cpp
   test_cdr_interference.cpp
   test_design_study.cpp
+  test_planar_alpha.cpp
 )
-target_link_libraries(contimo_constrained_tests PRIVATE contimo_constrained_internal GTest::gmock GTest::gtest_main)
+target_link_libraries(contimo_constrained_tests PRIVATE contimo_constrained_internal contimo::planar_alpha GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_constrained_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 contimo_target_options(contimo_constrained_tests)
 gtest_discover_tests(contimo_constrained_tests PROPERTIES LABELS "constrained" DISCOVERY_TIMEOUT 30)
@@ -55,6 +56,14 @@ add_test(NAME cli.design_planar_coarse COMMAND contimo --local design --robot pl
 set_tests_properties(cli.design_planar_coarse PROPERTIES
   PASS_REGULAR_EXPRESSION "\"designs\":\\[\\{\"area\":0\\.0[0-9]+,\"r_base\":0\\.25\\}.*\"optimum\":\\{\"area\""
   LABELS "constrained;cli")
+add_test(NAME cli.design_planar_alpha COMMAND contimo --local design --robot planar --sweep r_base=0.285:0.285:0.005
+         --method alpha --alpha 0.01 --json)
+set_tests_properties(cli.design_planar_alpha PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"designs\":\\[\\{\"area\":0\\.02[0-9]+,\"r_base\":0\\.285\\}.*\"method\":\"alpha_shapes\""
+  LABELS "constrained;cli")
+add_test(NAME cli.design_alpha_is_planar COMMAND contimo --local design --robot cdr --sweep alpha=60:60:1 --method alpha)
+set_tests_properties(cli.design_alpha_is_planar PROPERTIES
+  PASS_REGULAR_EXPRESSION "--method alpha is for the planar robot" LABELS "constrained;cli")
 add_test(NAME cli.design_unknown_parameter COMMAND contimo --local design --robot cdr --sweep beta=1:2:1)
 set_tests_properties(cli.design_unknown_parameter PROPERTIES
   PASS_REGULAR_EXPRESSION "unknown design parameter 'beta'" LABELS "constrained;cli")

@@ -86,7 +86,7 @@ target_compile_definitions(test_service_plan_e2e PRIVATE CONTIMOD_PATH="$<TARGET
                            CHECK_CLIENT_PATH="$<TARGET_FILE:contimo_check_client>"
                            CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>" PNP_PATH="$<TARGET_FILE:contimo-pick-and-place>"
                            PNP_JOBS="${PROJECT_SOURCE_DIR}/clients/pick_and_place/jobs.example.json"
-                           CONTIMO_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}")
+                           CONTIMO_PROFILE_DIR="${CONTIMO_SOURCE_PROFILE_DIR}" CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
 add_dependencies(test_service_plan_e2e contimod contimo_check_client contimo contimo-pick-and-place)
 contimo_target_options(test_service_plan_e2e)
 gtest_discover_tests(test_service_plan_e2e DISCOVERY_TIMEOUT 30

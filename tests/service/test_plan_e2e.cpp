@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <filesystem>
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -204,6 +206,44 @@ TEST(PlanE2E, TheSampleCapIsADaemonFlag) {
   EXPECT_EQ(j["status"], "invalid_request");
   EXPECT_THAT(j["message"].get<std::string>(), ::testing::HasSubstr("more than the limit of 80"));
   EXPECT_EQ(run(std::string(CONTIMO_CLI_PATH) + " --local" + pnp_args + " --cycle 0.01").status, 0);  // no cap in process
+}
+
+// A robot file with the CDR's structural interferences on: a slider move that swings translator 1 over
+// guideway 3 is refused by the daemon as by --local, naming the interference and the sample; the same move on
+// the shipped file (switch off) passes.
+TEST(PlanE2E, APlanThroughAStructuralInterferenceIsRefusedOverTheDaemonAsLocally) {
+  namespace fs = std::filesystem;
+  const int domain = test_domain();
+  const fs::path dir = fs::temp_directory_path() / ("contimo_plan_interference_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "robots");
+  std::ifstream in(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / "cdr.json");
+  nlohmann::json cdr = nlohmann::json::parse(in, nullptr, true, true);  // the shipped file has comments
+  cdr["name"] = "cdr_structural";
+  cdr["interference"]["structural"] = true;
+  std::ofstream(dir / "robots" / "cdr_structural.json") << cdr.dump(2);
+  for (const char* shipped : {"cdr.json", "planar.json"})
+    fs::copy_file(fs::path(CONTIMO_SOURCE_ROBOT_DIR) / shipped, dir / "robots" / shipped, fs::copy_options::overwrite_existing);
+  const fs::path spec = dir / "move.json";
+  std::ofstream(spec) << R"({"segments": [{"actuator": {"from": [0.30, 0.30, 0.30], "to": [0.29, 0.37, 0.47]}}],)"
+                      << R"( "v_max": 0.1, "a_max": 1.0})";
+  PlanDaemon daemon(domain, {"--robot-dir", (dir / "robots").string()});
+  ASSERT_TRUE(daemon.answers(client::Millis(15000)));
+  const std::string args = " plan --robot cdr_structural --spec " + spec.string() + " --json";
+  const CommandOutput dds = run(cli(domain) + args);
+  const CommandOutput local = run(std::string(CONTIMO_CLI_PATH) + " --local --robot-dir " + (dir / "robots").string() + args);
+  EXPECT_EQ(dds.status, 1) << dds.out;
+  EXPECT_EQ(dds.out, local.out);
+  const nlohmann::json j = nlohmann::json::parse(dds.out);
+  EXPECT_EQ(j["status"], "limit_violation");
+  EXPECT_EQ(j["failure"]["kind"], "interference");
+  EXPECT_GT(j["failure"]["sample"].get<int>(), 0);
+  EXPECT_THAT(j["message"].get<std::string>(), ::testing::HasSubstr("interference at sample"));
+  EXPECT_THAT(j["message"].get<std::string>(),
+              ::testing::HasSubstr("translator 1 comes"));
+  EXPECT_THAT(j["message"].get<std::string>(), ::testing::HasSubstr("guideway 3 (translator-guideway interference)"));
+  const CommandOutput off = run(cli(domain) + " plan --robot cdr --spec " + spec.string() + " --json");
+  EXPECT_EQ(off.status, 0) << off.out;
+  fs::remove_all(dir);
 }
 
 // A measurement, not part of the suite (run with --gtest_also_run_disabled_tests): the daemon's memory as one

@@ -2,6 +2,10 @@ add_executable(contimo_trajectory_tests test_trapezoid.cpp test_planner.cpp test
 target_sources(contimo_trajectory_tests PRIVATE test_motion_spec_json.cpp test_planner_bounds.cpp)  # spec JSON round trip, wire-size specs
 target_link_libraries(contimo_trajectory_tests PRIVATE contimo::trajectory contimo_pnp contimo_test_robots GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_trajectory_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
+if(TARGET contimo_workspace)  # plans refused at the CDR's structural interferences (the constrained folder's)
+  target_sources(contimo_trajectory_tests PRIVATE test_plan_interference.cpp)
+  target_link_libraries(contimo_trajectory_tests PRIVATE contimo::workspace)
+endif()
 contimo_target_options(contimo_trajectory_tests)
 gtest_discover_tests(contimo_trajectory_tests PROPERTIES LABELS "trajectory" DISCOVERY_TIMEOUT 30)
 

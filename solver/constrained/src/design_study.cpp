@@ -120,6 +120,11 @@ DesignPoint evaluate_design(const RobotDescription& base, const DesignStudyReque
   DesignPoint out;
   out.values = values;
   try {
+    if (r.measure) {
+      out = r.measure(design_variant(base, r, values), cancel);
+      out.values = values;
+      return out;
+    }
     const auto model = make_model(design_variant(base, r, values));
     WorkspaceRequest w;
     w.resolution = r.resolution;

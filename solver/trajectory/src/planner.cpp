@@ -3,6 +3,9 @@
 #include <sstream>
 
 #include "contimo/trajectory.hpp"
+#if CONTIMO_PLAN_INTERFERENCE
+#include "contimo/constrained_ik.hpp"  // structural_interference (workspace library, no Ipopt)
+#endif
 
 namespace contimo {
 namespace {
@@ -60,6 +63,18 @@ Trajectory refuse(CheckKind kind, std::string message) {
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 
+// The CDR's structural interferences at a solved sample, as a sentence (empty when clear or when the robot file
+// turns them off). The IK does not see them, so the plan must.
+std::string interference_at(const RobotModel& robot, const Solution& sol) {
+#if CONTIMO_PLAN_INTERFERENCE
+  return structural_interference(robot, sol).message();
+#else
+  (void)robot;
+  (void)sol;
+  return {};
+#endif
+}
+
 }  // namespace
 
 const char* to_string(CheckKind k) {
@@ -74,6 +89,7 @@ const char* to_string(CheckKind k) {
     case CheckKind::singular: return "singular";
     case CheckKind::singularity_crossing: return "singularity_crossing";
     case CheckKind::not_converged: return "not_converged";
+    case CheckKind::interference: return "interference";
   }
   return "unknown";
 }
@@ -202,6 +218,9 @@ Trajectory plan_trajectory(const RobotModel& robot, const MotionSpec& spec) {
     } else if (sol.status != Status::ok) {
       fail = CheckKind::not_converged;
       why = sol.message;
+    } else if (std::string hit = interference_at(robot, sol); !hit.empty()) {
+      fail = CheckKind::interference;
+      why = std::move(hit);
     } else if (sol.singularity.near_singular) {
       fail = CheckKind::singular;
       std::ostringstream m;

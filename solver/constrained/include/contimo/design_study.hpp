@@ -27,6 +27,12 @@ struct DesignSweep {
 //! the translator's straight length 2L + D stays the base file's.
 enum class CdrHold { tube_length, translator_length };
 
+struct DesignPoint;
+//! How one design's workspace is measured instead of analyse_workspace's grid: the design's description in,
+//! measure, status and (planar) boundary out. The planar paper's alpha-shape method plugs in here
+//! (contimo/planar_alpha_workspace.hpp), so this library needs no CGAL.
+using DesignMeasureFn = std::function<DesignPoint(const RobotDescription& design, const std::atomic<bool>* cancel)>;
+
 struct DesignStudyRequest {
   std::vector<DesignSweep> sweeps;  //!< one or two; every combination is a design (the last sweep fastest)
   double resolution = 0.01;         //!< workspace grid spacing [m]
@@ -34,6 +40,7 @@ struct DesignStudyRequest {
   bool interference = true;         //!< CDR: the interference checks the robot file turns on
   CdrHold hold = CdrHold::tube_length;
   int threads = 1;                  //!< designs evaluated in parallel (results do not depend on it)
+  DesignMeasureFn measure;          //!< empty: the workspace grid at `resolution`
 };
 
 struct DesignPoint {

@@ -110,6 +110,8 @@ enum class CheckKind : int {
   singular,              //!< a sample's singularity measure is below the robot's threshold
   singularity_crossing,  //!< a determinant changes sign between two samples (a crossing sampling would miss)
   not_converged,
+  interference,          //!< CDR: a sample's configuration hits a structural interference or leaves the design
+                         //!< cuboid (robot file `interference`; solver/constrained/CDR-INTERFERENCE.md)
 };
 const char* to_string(CheckKind k);
 
