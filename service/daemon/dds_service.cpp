@@ -16,8 +16,10 @@
 #include <unistd.h>
 
 #include "contimo_idl/guarded_types.hpp"
+#include "contimo_wire/instance.hpp"
 #include "contimo_wire/participant.hpp"
 #include "contimo_wire/qos.hpp"
+#include "contimo_wire/wire.hpp"
 #include "announcer.hpp"
 #include "reply_router.hpp"
 
@@ -96,6 +98,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  fdds::Subscriber* request_subscriber = nullptr;  // in this instance's partition (and the default one)
   fdds::Topic* request_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
   fdds::DataReader* request_reader = nullptr;
@@ -135,12 +138,18 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     discovery.engine.store(engine.get());
     status_writer =
         check_created(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
+    // Requests addressed to this instance come through its partition; with `unaddressed`, also those of clients
+    // that name none (the default partition, "" in a list). A writer matches the reader when one name matches.
+    fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+    sq.partition().push_back(wire::instance_partition(config.instance_id).c_str());
+    if (config.unaddressed) sq.partition().push_back("");
+    request_subscriber = check_created(participant->create_subscriber(sq), "request subscriber");
   }
 
   void start() {
     engine->start();
     // The reader comes last: requests arrive only once the workers and the reply writer exist.
-    request_reader = check_created(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
+    request_reader = check_created(request_subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
                                    "request reader");
     status_thread = std::thread([this] { status_loop(); });
   }
@@ -165,13 +174,14 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     if (participant) {
       if (request_reader) {
         request_reader->set_listener(nullptr);
-        subscriber->delete_datareader(request_reader);
+        request_subscriber->delete_datareader(request_reader);
       }
       if (status_writer) publisher->delete_datawriter(status_writer);
       discovery.router.store(nullptr);
       if (router) router->stop();
       discovery.announcer.store(nullptr);
       if (announcer) announcer->stop();
+      participant->delete_subscriber(request_subscriber);
       participant->delete_subscriber(subscriber);
       participant->delete_publisher(publisher);
       participant->delete_topic(status_topic);
@@ -308,6 +318,10 @@ DdsService::DdsService(DaemonConfig config) : config_(std::move(config)) {
     gethostname(host, sizeof host - 1);
     config_.instance_id = std::string(host) + "-" + std::to_string(getpid());
   }
+  if (!wire::valid_client_id(config_.instance_id))
+    throw std::runtime_error("--instance-id must be 1.." + std::to_string(wire::max_id_length) +
+                             " letters, digits, '.', '_' or '-' (it names a DDS partition): '" +
+                             config_.instance_id + "'");
   impl_ = std::make_unique<Impl>(config_);
 }
 
