@@ -42,6 +42,7 @@ struct Options {
   uint64_t seed = 1;
   int daemon_pid = 0;
   std::string spread = "affinity";  // client::Spread by name
+  int instances = 1;                // daemon instances every client waits for before the run
 };
 
 struct Op {
@@ -188,6 +189,8 @@ int main(int argc, char** argv) {
                  "Which daemon instance takes a call: affinity (one per client), round-robin, least-queued, "
                  "unaddressed (the daemon started with --unaddressed yes)")
       ->capture_default_str()->check(CLI::IsMember({"affinity", "round-robin", "least-queued", "unaddressed"}));
+  app.add_option("--instances", o.instances, "Daemon instances each client waits for (10 s) before the run starts")
+      ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--seed", o.seed, "Random seed of the inputs and the operation mix")->capture_default_str();
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
   app.add_flag("!--no-warm-start", o.warm_start, "Ask the daemon not to seed from the last solution");
@@ -258,7 +261,9 @@ int main(int argc, char** argv) {
       clients.push_back(std::make_unique<client::Client>(co));
     }
     for (auto& c : clients)
-      if (!c->wait_for_service(client::Millis(10000))) throw std::runtime_error("contimod not found within 10 s");
+      if (!c->wait_for_instances(static_cast<std::size_t>(o.instances), client::Millis(10000)))
+        throw std::runtime_error(o.instances > 1 ? std::to_string(o.instances) + " contimod instances not found within 10 s"
+                                                 : std::string("contimod not found within 10 s"));
   } catch (const std::exception& e) {
     std::cerr << "contimo-load: " << e.what() << "\n";
     return contimo::exit_status::unavailable;

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <spdlog/spdlog.h>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <unistd.h>
@@ -82,10 +83,32 @@ class DiscoveryListener final : public fdds::DomainParticipantListener {
     if (Engine* e = engine.load()) e->participant_gone(prefix);
   }
 
-  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+  //! Whether this daemon reads unaddressed requests (then another daemon doing so too is worth a warning).
+  bool unaddressed = false;
+  std::atomic<bool> warned_unaddressed{false};
+
+  //! Another daemon reading requests in the default partition: a client that names no instance gets two answers.
+  void check_unaddressed(const fdds::DomainParticipant* self, const eprosima::fastrtps::rtps::ReaderProxyData& reader) {
+    if (!unaddressed || reader.topicName().to_string() != wire::request_topic) return;
+    if (self && reader.guid().guidPrefix == self->guid().guidPrefix) return;  // a discovery server relays our own
+    bool default_partition = reader.m_qos.m_partition.empty();
+    for (const auto& name : reader.m_qos.m_partition.names()) default_partition |= name.empty();
+    if (default_partition && !warned_unaddressed.exchange(true)) {
+      std::ostringstream who;
+      who << reader.guid().guidPrefix;
+      spdlog::warn("another request reader takes unaddressed requests on this domain (participant {}): clients "
+                   "that name no instance get an answer from each; start all daemons but one with "
+                   "--unaddressed no",
+                   who.str());
+    }
+  }
+
+  void on_subscriber_discovery(fdds::DomainParticipant* self,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    if (info.status == Info::DISCOVERED_READER) check_unaddressed(self, info.info);
     ReplyRouter* r = router.load();
     if (!r) return;
-    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
     if (info.status == Info::DISCOVERED_READER || info.status == Info::CHANGED_QOS_READER)
       r->reader_discovered(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid());
     else if (info.status == Info::REMOVED_READER)
@@ -123,6 +146,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     wire::ParticipantOptions options{config.profile, config.domain, "contimod " + config.instance_id, &discovery,
                                      fdds::StatusMask::none()};
     options.require_security = config.require_security;
+    discovery.unaddressed = config.unaddressed;
     const wire::ParticipantEntities dds = wire::create_participant(options);
     profile = dds.profile;
     participant = dds.participant;

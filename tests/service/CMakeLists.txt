@@ -173,6 +173,12 @@ add_dependencies(test_service_multi contimod)
 contimo_target_options(test_service_multi)
 gtest_discover_tests(test_service_multi DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "service" TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+# The same across three network namespaces joined by a bridge (netns_multi.sh, simple discovery). Root only (exit
+# 77 elsewhere); about 15 s.
+add_test(NAME service.netns.ThreeHosts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_multi.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>)
+set_tests_properties(service.netns.ThreeHosts PROPERTIES LABELS netns TIMEOUT 120 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 add_test(NAME service.soak.OneMillionRequests
          COMMAND test_service_churn --gtest_also_run_disabled_tests --gtest_filter=Soak.DISABLED_OneMillionRequestsFromSixteenClients)
 set_tests_properties(service.soak.OneMillionRequests PROPERTIES LABELS soak TIMEOUT 900 RUN_SERIAL TRUE

@@ -281,10 +281,17 @@ struct Client::Impl final : fdds::DataReaderListener {
     status_cv.notify_all();
   }
 
+  //! A ping answered since its request writer last (re)matched. Unaddressed, also since our reply reader last
+  //! (re)matched: any daemon may be the one answering. An instance's own writer re-matches when it restarts;
+  //! another daemon's reply writer coming or going says nothing about it (a killed one must not hold up the rest).
+  bool handshaken(const Instance& inst) const {
+    return inst.ready_epoch == inst.match_epoch.load() &&
+           (!inst.id.empty() || inst.ready_reader_epoch == reader_epoch.load());
+  }
+
   //! Serving: matched, a ping answered in the current match epochs, not draining, its status fresh.
   bool serving(const Instance& inst, Clock::time_point now) const {
-    if (inst.matched.load() == 0 || inst.draining) return false;
-    if (inst.ready_epoch != inst.match_epoch.load() || inst.ready_reader_epoch != reader_epoch.load()) return false;
+    if (inst.matched.load() == 0 || inst.draining || !handshaken(inst)) return false;
     if (inst.id.empty()) return true;  // unaddressed: whoever answers
     std::lock_guard<std::mutex> lock(status_mutex);
     auto it = statuses.find(inst.id);
@@ -454,8 +461,7 @@ struct Client::Impl final : fdds::DataReaderListener {
     for (auto& [id, inst] : instances) {
       Instance& i = *inst;
       const uint64_t epoch = i.match_epoch.load();
-      if (i.matched.load() == 0 || i.probing || now < i.next_probe) continue;
-      if (i.ready_epoch == epoch && i.ready_reader_epoch == reader_epoch.load()) continue;
+      if (i.matched.load() == 0 || i.probing || now < i.next_probe || handshaken(i)) continue;
       if (i.probe_epoch != epoch) i.probe_wait = Millis(50), i.probe_epoch = epoch;
       CallOptions o;
       o.timeout = i.probe_wait;
