@@ -120,7 +120,7 @@ struct Client::Impl final : fdds::DataReaderListener {
     // Under Impl::mutex.
     uint64_t ready_epoch = ~uint64_t{0};  // the match epochs a ping was answered in
     uint64_t ready_reader_epoch = ~uint64_t{0};
-    bool draining = false;  // it answered shutting_down
+    uint64_t draining_epoch = ~uint64_t{0};  // the match epoch it answered shutting_down in (a restart clears it)
     bool probing = false;
     uint64_t probe_epoch = ~uint64_t{0};
     Millis probe_wait{50};
@@ -289,10 +289,11 @@ struct Client::Impl final : fdds::DataReaderListener {
            (!inst.id.empty() || inst.ready_reader_epoch == reader_epoch.load());
   }
 
-  //! Serving: matched, a ping answered in the current match epochs, not draining, its status fresh.
+  //! Serving: matched and handshaken; when spreading, also not draining and its status fresh.
   bool serving(const Instance& inst, Clock::time_point now) const {
-    if (inst.matched.load() == 0 || inst.draining || !handshaken(inst)) return false;
-    if (inst.id.empty()) return true;  // unaddressed: whoever answers
+    if (inst.matched.load() == 0 || !handshaken(inst)) return false;
+    if (!spreading()) return true;  // one instance to ask: it answers for itself, shutting_down included
+    if (inst.draining_epoch == inst.match_epoch.load()) return false;
     std::lock_guard<std::mutex> lock(status_mutex);
     auto it = statuses.find(inst.id);
     return it == statuses.end() || (!it->second.status.shutting_down() && now - it->second.at < status_stale);
@@ -402,7 +403,7 @@ struct Client::Impl final : fdds::DataReaderListener {
         res.solve_time_us = reply.solve_time_us();
       }
       res.description = std::move(reply.description());
-      if (p.instance && res.code == Code::shutting_down) p.instance->draining = true;
+      if (p.instance && res.code == Code::shutting_down) p.instance->draining_epoch = p.instance->match_epoch.load();
       if (p.probe && p.instance) {
         p.instance->probing = false;
         if (res.code != Code::shutting_down) {
@@ -568,7 +569,7 @@ struct Client::Impl final : fdds::DataReaderListener {
     p.probe_epoch_seen = inst->match_epoch.load();
     p.reader_epoch_seen = reader_epoch.load();
     std::future<Result> f = p.promise.get_future();
-    if (!probe && resendable(request.op()) && instances.size() > 1) p.request = request;
+    if (!probe && resendable(request.op()) && spreading()) p.request = request;
     if (!write_to(p, request, inst)) {
       if (probe) inst->probing = false;
       p.promise.set_value(immediate(Code::invalid_request, "the request could not be serialised or written"));
@@ -586,14 +587,12 @@ struct Client::Impl final : fdds::DataReaderListener {
     const bool job_call = request.op() == contimo_msgs::OP_JOB_RESULT || request.op() == contimo_msgs::OP_JOB_CANCEL;
     for (;;) {
       const auto now = Clock::now();
-      if (job_call && spreading()) {
-        auto owner = job_owner.find(request.job_id());
-        if (owner != job_owner.end()) {
-          if (serving(*owner->second, now)) return owner->second;
-          if (owner->second->matched.load() == 0 && now - owner->second->next_probe > std::chrono::seconds(1)) {
-            why = "the contimod instance that started the job (" + owner->second->id + ") is gone";
-            return nullptr;
-          }
+      const auto owner = job_call && spreading() ? job_owner.find(request.job_id()) : job_owner.end();
+      if (owner != job_owner.end()) {
+        if (serving(*owner->second, now)) return owner->second;
+        if (owner->second->matched.load() == 0 && now - owner->second->next_probe > std::chrono::seconds(1)) {
+          why = "the contimod instance that started the job (" + owner->second->id + ") is gone";
+          return nullptr;
         }
       } else if (Instance* i = choose(now)) {
         return i;
