@@ -336,12 +336,13 @@ struct Client::Impl final : fdds::DataReaderListener {
     }
   }
 
-  void fail(uint64_t id, Pending& p, Result r) {
+  //! Ends a call without (or, `answered`, with a held) reply from its instance.
+  void fail(uint64_t id, Pending& p, Result r, bool answered = false) {
     if (p.instance) --p.instance->outstanding;
     r.instance = p.instance ? p.instance->id : std::string();
     r.resent = p.resent;
     p.promise.set_value(std::move(r));
-    if (!p.probe) ++counters.lost;
+    if (!p.probe) ++(answered ? counters.replies : counters.lost);
     if (p.probe && p.instance) p.instance->probing = false;
     remember_expired(id);
   }
@@ -494,12 +495,13 @@ struct Client::Impl final : fdds::DataReaderListener {
         ++it;
         continue;
       }
-      Result r = p.held ? std::move(*p.held)
-                        : immediate(Code::shutting_down,
-                                    lost ? "the contimod instance went away before answering (its request reader "
-                                           "unmatched)"
-                                         : "the contimod instance is shutting down");
-      fail(it->first, p, std::move(r));
+      const bool answered = p.held.has_value();
+      Result r = answered ? std::move(*p.held)
+                          : immediate(Code::shutting_down,
+                                      lost ? "the contimod instance went away before answering (its request reader "
+                                             "unmatched)"
+                                           : "the contimod instance is shutting down");
+      fail(it->first, p, std::move(r), answered);
       it = pending.erase(it);
     }
   }
