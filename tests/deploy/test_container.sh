@@ -56,7 +56,13 @@ revision=$(git -C "$context" rev-parse HEAD 2>/dev/null || echo unknown)
 say "building $image from $context (compiles contimo: a few minutes)"
 t0=$(date +%s)
 # --layers=false: no intermediate images are left behind; --format docker keeps the HEALTHCHECK.
+# The compiler cache outlives the test, mounted into the build (the Containerfile's CONTIMO_CCACHE): ccache keys
+# an object by compiler, flags and preprocessed source, so the image is the one a build without it makes; it only
+# cuts the minutes of a rebuild of unchanged sources.
+ccache_dir=${XDG_CACHE_HOME:-$HOME/.cache}/contimo-container-ccache
+mkdir -p "$ccache_dir"
 if ! podman build --isolation chroot --network host --format docker --layers=false \
+       -v "$ccache_dir:/ccache" --build-arg CONTIMO_CCACHE=/ccache \
        --build-arg BASE="$base" --build-arg CONTIMO_VERSION="$version" --build-arg CONTIMO_REVISION="$revision" -f "$context/deploy/container/Containerfile" -t "$image" "$context" \
        >/tmp/contimo-image-build.$$.log 2>&1; then
   tail -30 /tmp/contimo-image-build.$$.log
