@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include <sys/prctl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,8 +27,14 @@ class Process {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    const pid_t parent = getpid();
     pid_ = fork();
     if (pid_ == 0) {
+      // Killed with the test process too: a test that crashes (its destructors never run) must not leave a
+      // daemon serving on its domain, where the next test's clients would find it among their instances.
+      // (The signal comes when the forking thread ends: the tests start children from the threads that own them.)
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);  // the parent died before prctl
       execv(argv[0], argv.data());
       _exit(127);
     }
