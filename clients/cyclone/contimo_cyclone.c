@@ -240,12 +240,19 @@ static int run_status(cc_session* s, dds_time_t deadline) {
   const dds_entity_t cond = dds_create_readcondition(s->status_reader, DDS_ANY_STATE);
   dds_waitset_attach(ws, cond, 0);
   int printed = 0;
+  /* One object per daemon: a daemon publishes every second, so its next sample may come within the 200 ms. */
+  char seen[64][129];
   for (;;) {
     void* loan[16] = {NULL};
     dds_sample_info_t info[16];
     const dds_return_t n = dds_take(s->status_reader, loan, info, 16, 16);
     for (dds_return_t i = 0; i < n; ++i) {
       if (!info[i].valid_data) continue;
+      const char* id = ((const contimo_msgs_ServiceStatus*)loan[i])->instance_id;
+      int again = 0;
+      for (int k = 0; k < printed && k < 64; ++k) again |= strncmp(seen[k], id ? id : "", 128) == 0;
+      if (again) continue;
+      if (printed < 64) snprintf(seen[printed], sizeof seen[printed], "%s", id ? id : "");
       print_status(loan[i]);
       if (printed++ == 0) deadline = dds_time() + DDS_MSECS(200);
     }
