@@ -10,9 +10,7 @@ pnp=$2
 contimod=$3
 work=$4
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-failures=0
-say() { printf '[unix] %s\n' "$*"; }
-fail() { printf '[unix] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+source "$src/tests/support/checks.sh" unix
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work" || exit 1
@@ -67,4 +65,4 @@ grep -q 'contimod ready' daemon.out && say "--profile wins over CONTIMO_PROFILE"
 kill -TERM $daemon 2>/dev/null
 wait $daemon
 
-[[ $failures == 0 ]] && say "all checks passed" || { say "$failures check(s) failed"; exit 1; }
+finish

@@ -8,9 +8,7 @@ set -uo pipefail
 contimod=$1
 work=$2
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-failures=0
-say() { printf '[systemd] %s\n' "$*"; }
-fail() { printf '[systemd] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+source "$src/tests/support/checks.sh" systemd
 rm -rf "$work"
 mkdir -p "$work"
 
@@ -82,4 +80,4 @@ grep -q 'contimod ready' "$work/plain.out" || fail "no ready line without NOTIFY
 kill -TERM $daemon
 wait $daemon || fail "exit status $? without NOTIFY_SOCKET"
 
-[[ $failures == 0 ]] && say "all checks passed" || { say "$failures check(s) failed"; exit 1; }
+finish

@@ -15,10 +15,15 @@ base=localhost/debian:bookworm
 image=localhost/contimo:test-$$
 name=contimo-test-$$
 client_name=contimo-test-client-$$
-failures=0
-say() { printf '[container] %s\n' "$*"; }
-fail() { printf '[container] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+source "$root/tests/support/checks.sh" container
 skip() { printf '[container] SKIPPED: %s\n' "$*"; exit 77; }
+stop_container() {  # NAME WHAT: SIGTERM through podman, exit status 0, then removed
+  podman stop -t 10 "$1" >/dev/null 2>&1
+  local code
+  code=$(podman inspect --format '{{.State.ExitCode}}' "$1")
+  [[ $code == 0 ]] && say "$2: exit status 0 on stop" || fail "$2: exit status $code"
+  podman rm -f "$1" >/dev/null 2>&1
+}
 sudo=()
 [[ $(id -u) -eq 0 ]] || sudo=(sudo -n)
 
@@ -148,7 +153,7 @@ if "${run[@]}" -d --name "$gateway_name" --ipc host -e CONTIMO_DOMAIN="$domain" 
      contimo-gateway --listen 127.0.0.1:0 >/dev/null; then
   port=
   for _ in $(seq 1 100); do  # bounded: ~10 s to its "listening" line
-    port=$(podman logs "$gateway_name" 2>/dev/null | sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' | head -1)
+    port=$(podman logs "$gateway_name" 2>/dev/null | listening_port)
     [[ -n $port ]] && break
     sleep 0.1
   done
@@ -167,10 +172,7 @@ if "${run[@]}" -d --name "$gateway_name" --ipc host -e CONTIMO_DOMAIN="$domain" 
   else
     podman logs "$gateway_name" 2>&1 | tail -5; cat "$out"; fail "gateway container: readyz '$code', no ik answer or page"
   fi
-  podman stop -t 10 "$gateway_name" >/dev/null 2>&1
-  code=$(podman inspect --format '{{.State.ExitCode}}' "$gateway_name")
-  [[ $code == 0 ]] && say "gateway container: exit status 0 on stop" || fail "gateway container: exit status $code"
-  podman rm -f "$gateway_name" >/dev/null 2>&1
+  stop_container "$gateway_name" "gateway container"
 else
   fail "cannot start the gateway container"
 fi
@@ -246,10 +248,7 @@ if command -v openssl >/dev/null; then
       podman logs "$secure_name" 2>&1 | tail -10
       fail "secure container: no ping reply with the client certificate"
     fi
-    podman stop -t 10 "$secure_name" >/dev/null 2>&1
-    code=$(podman inspect --format '{{.State.ExitCode}}' "$secure_name")
-    [[ $code == 0 ]] && say "secure container: exit status 0" || fail "secure container: exit status $code"
-    podman rm -f "$secure_name" >/dev/null 2>&1
+    stop_container "$secure_name" "secure container"
   else
     fail "cannot start the secure daemon container"
   fi
@@ -259,9 +258,5 @@ else
 fi
 rm -f "$out"
 
-if [[ $failures -gt 0 ]]; then
-  podman logs "$name" 2>&1 | tail -20
-  echo "[container] $failures check(s) failed"
-  exit 1
-fi
-say "all checks passed"
+(( failures == 0 )) || podman logs "$name" 2>&1 | tail -20
+finish

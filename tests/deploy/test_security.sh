@@ -10,9 +10,7 @@ set -uo pipefail
 contimod=$1 contimo=$2 probe=$3 work=$4 gateway=${5:-}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
-failures=0
-say() { printf '[security] %s\n' "$*"; }
-fail() { printf '[security] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+source "$root/tests/support/checks.sh" security
 
 if ! command -v openssl >/dev/null; then
   sudo=(); [[ $(id -u) -eq 0 ]] || sudo=(sudo)
@@ -131,7 +129,7 @@ start_gateway() {  # PROFILE: starts it on a free port; sets gateway_pid and por
   "$gateway" --domain "$domain" --profile "$1" --listen 127.0.0.1:0 >"$work/gateway.out" 2>"$work/gateway.err" &
   gateway_pid=$! port=
   for _ in $(seq 1 100); do  # bounded: ~10 s
-    port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$work/gateway.out" | head -1)
+    port=$(listening_port <"$work/gateway.out")
     [[ -n $port ]] && break
     kill -0 "$gateway_pid" 2>/dev/null || break
     sleep 0.1
@@ -221,9 +219,9 @@ else
   cat "$log"; fail "--require-security did not refuse an unsecured profile (exit $rc)"
 fi
 
-if [[ $failures -gt 0 ]]; then
-  echo "[security] $failures check(s) failed; daemon log: $log"
-  exit 1
+if (( failures == 0 )); then
+  rm -rf "$pki"  # keys of a test CA: do not leave them lying around
+else
+  say "daemon log: $log"
 fi
-rm -rf "$pki"  # keys of a test CA: do not leave them lying around
-say "all checks passed"
+finish

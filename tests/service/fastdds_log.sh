@@ -8,8 +8,7 @@ set -uo pipefail
 contimod=$1
 work=$2
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-failures=0
-fail() { printf '[fastdds-log] FAIL: %s\n' "$*"; failures=$((failures + 1)); }
+source "$src/tests/support/checks.sh" fastdds-log
 rm -rf "$work"
 mkdir -p "$work"
 sed 's#<name>contimo</name>#<name>contimo</name><contimoNoSuchElement>1</contimoNoSuchElement>#' \
@@ -44,4 +43,4 @@ kill -TERM $daemon
 wait $daemon || fail "exit status $? after SIGTERM"
 [[ $(cat "$work/out2") == "contimod ready" ]] || fail "stdout is not the ready line only: $(head -3 "$work/out2")"
 all_json "$work/err2" || fail "not JSON only after a clean start"
-[[ $failures == 0 ]] && echo "[fastdds-log] all checks passed" || exit 1
+finish
