@@ -41,6 +41,8 @@ struct Options {
   bool in_process = false;  // constrained: time the same solve in this process before each request
   uint64_t seed = 1;
   int daemon_pid = 0;
+  std::string spread = "affinity";  // client::Spread by name
+  int instances = 1;                // daemon instances every client waits for before the run
 };
 
 struct Op {
@@ -124,6 +126,7 @@ double pct(const std::vector<double>& v, double p) {
 struct PerOp {
   std::vector<double> latency_us;  // replies only (not timeouts)
   std::map<Code, uint64_t> codes;
+  std::map<std::string, uint64_t> instances;  // answers per daemon instance ("" unaddressed)
   std::vector<double> in_process_us;  // --in-process: the same constrained solves in this process
   uint64_t differ = 0;                // --in-process: daemon answers not bit-equal to the in-process ones
   uint64_t ipopt_iterations = 0;      // --in-process: Ipopt iterations of those solves, in all
@@ -182,6 +185,12 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
       ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
   app.add_option("--profile", o.profile, "Fast DDS XML profile (default: the loopback profile)");
+  app.add_option("--spread", o.spread,
+                 "Which daemon instance takes a call: affinity (one per client), round-robin, least-queued, "
+                 "unaddressed (the daemon started with --unaddressed yes)")
+      ->capture_default_str()->check(CLI::IsMember({"affinity", "round-robin", "least-queued", "unaddressed"}));
+  app.add_option("--instances", o.instances, "Daemon instances each client waits for (10 s) before the run starts")
+      ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--seed", o.seed, "Random seed of the inputs and the operation mix")->capture_default_str();
   app.add_option("--daemon-pid", o.daemon_pid, "Report the daemon's RSS at start and end (reads /proc)");
   app.add_flag("!--no-warm-start", o.warm_start, "Ask the daemon not to seed from the last solution");
@@ -246,9 +255,15 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<client::Client>> clients;
   try {
     for (int i = 0; i < o.clients; ++i)
-      clients.push_back(std::make_unique<client::Client>(client::ClientOptions{o.domain, o.profile, ""}));
+    {
+      client::ClientOptions co{o.domain, o.profile, ""};
+      co.spread = client::parse_spread(o.spread);
+      clients.push_back(std::make_unique<client::Client>(co));
+    }
     for (auto& c : clients)
-      if (!c->wait_for_service(client::Millis(10000))) throw std::runtime_error("contimod not found within 10 s");
+      if (!c->wait_for_instances(static_cast<std::size_t>(o.instances), client::Millis(10000)))
+        throw std::runtime_error(o.instances > 1 ? std::to_string(o.instances) + " contimod instances not found within 10 s"
+                                                 : std::string("contimod not found within 10 s"));
   } catch (const std::exception& e) {
     std::cerr << "contimo-load: " << e.what() << "\n";
     return contimo::exit_status::unavailable;
@@ -328,6 +343,7 @@ int main(int argc, char** argv) {
         PerOp& p = mine[which];
         const client::Result r = one(c, ops[which], input(rng), &p);
         ++p.codes[r.code];
+        if (r.code != Code::timeout) ++p.instances[r.instance];
         if (r.code != Code::timeout) p.latency_us.push_back(r.round_trip_us);
       }
     });
@@ -365,6 +381,7 @@ int main(int argc, char** argv) {
   double ping_p50 = 0;
   uint64_t total = 0;
   std::vector<std::pair<std::string, nlohmann::json>> per_op;
+  std::map<std::string, uint64_t> answered_by;  // every operation's answers per instance
   for (std::size_t k = 0; k < ops.size(); ++k) {
     PerOp merged;
     for (auto& r : results) {
@@ -373,6 +390,7 @@ int main(int argc, char** argv) {
       merged.differ += r[k].differ;
       merged.ipopt_iterations += r[k].ipopt_iterations;
       for (auto& [code, n] : r[k].codes) merged.codes[code] += n;
+      for (auto& [id, n] : r[k].instances) answered_by[id] += n;
     }
     std::sort(merged.latency_us.begin(), merged.latency_us.end());
     nlohmann::json j;
@@ -415,6 +433,12 @@ int main(int argc, char** argv) {
   report["lost"] = lost;
   report["misrouted"] = misrouted;
   report["late"] = late;
+  uint64_t resent = 0;
+  for (auto& c : clients) resent += c->counters().resent;
+  report["resent"] = resent;
+  report["spread"] = o.spread;
+  report["instances"] = nlohmann::json::object();
+  for (auto& [id, n] : answered_by) report["instances"][id.empty() ? "(unaddressed)" : id] = n;
   if (o.in_process) report["differ_from_in_process"] = differ;
   if (o.daemon_pid > 0) {
     report["daemon_rss_kb"] = {{"start", rss_start}, {"end", rss_end}, {"peak", rss_peak},
@@ -442,6 +466,10 @@ int main(int argc, char** argv) {
     }
     std::printf("lost %llu, misrouted %llu, late %llu\n", static_cast<unsigned long long>(lost),
                 static_cast<unsigned long long>(misrouted), static_cast<unsigned long long>(late));
+    std::string by;
+    for (auto& [id, n] : report["instances"].items()) by += " " + id + "=" + std::to_string(n.get<uint64_t>());
+    std::printf("answered by instance (%s):%s; re-sent %llu\n", o.spread.c_str(), by.c_str(),
+                static_cast<unsigned long long>(resent));
     for (auto& [name, j] : per_op)
       if (j.contains("in_process_p50_us"))
         std::printf("%s in this process: p50 %.0f us, p99 %.0f us, %.1f Ipopt iterations; daemon p50 %.3fx of it; "

@@ -1,5 +1,8 @@
 # contimo on one host: the daemon, a status watcher, the HTTP gateway and the pick-and-place scheduler example.
 #   docker compose -f deploy/container/compose.yaml up -d        (or podman-compose)
+# Several daemons as one service (README.md, "Several daemons as one service"): each replica reads requests in
+# its own partition (a random instance id per container) and clients spread over them:
+#   CONTIMO_UNADDRESSED=no docker compose -f deploy/container/compose.yaml up -d --scale contimod=3
 # Networking: every service uses the host network (DDS discovery is UDP and the default profile is
 # loopback-only) and the host IPC namespace (Fast DDS shared memory between containers lives in /dev/shm;
 # without `ipc: host` same-host traffic falls back to loopback UDP only if the profile allows it).
@@ -26,6 +29,11 @@ services:
       dockerfile: deploy/container/Containerfile
       # args: { BASE: localhost/debian:bookworm }      # without a registry (see deploy/README.md)
     command: ["contimod"]
+    environment:
+      <<: *env
+      # yes: also answer clients that name no instance. With --scale contimod=N>1 set it to no (at most one
+      # daemon may say yes, and a scaled service cannot tell its replicas apart).
+      CONTIMO_UNADDRESSED: "${CONTIMO_UNADDRESSED:-yes}"
     stop_signal: SIGTERM
     stop_grace_period: 5s
     restart: unless-stopped

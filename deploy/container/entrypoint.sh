@@ -35,6 +35,13 @@ case "$cmd" in
     # contimod reads CONTIMO_PROFILE itself, but as a flag the start-up log line names the file in use.
     if [[ -n ${CONTIMO_PROFILE:-} ]] && ! has_flag --profile "$@"; then args+=(--profile "$CONTIMO_PROFILE"); fi
     if [[ -n ${CONTIMO_CONFIG:-} ]] && ! has_flag --config "$@"; then args+=(--config "$CONTIMO_CONFIG"); fi
+    # Replicas (`--scale contimod=3`) share the host's name and may share a pid: each gets a random instance id
+    # (its request partition) unless CONTIMO_INSTANCE_ID names one. CONTIMO_UNADDRESSED=no on every replica but
+    # at most one, or a client that names no instance is answered by each.
+    if ! has_flag --instance-id "$@"; then
+      args+=(--instance-id "${CONTIMO_INSTANCE_ID:-$(hostname)-$(head -c 4 /dev/urandom | od -An -tx1 | tr -d ' \n')}")
+    fi
+    has_flag --unaddressed "$@" || args+=(--unaddressed "${CONTIMO_UNADDRESSED:-yes}")
     # One stream for the container's log: spdlog writes to stderr, Fast DDS to stdout.
     exec 2>&1
     exec contimod "${args[@]}" "$@"

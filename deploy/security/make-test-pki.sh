@@ -116,6 +116,16 @@ topics() {  # TAG NAME...
   printf '</topics></%s>\n' "$tag"
 }
 
+# Requests addressed to one daemon travel in its partition "contimo.instance.<id>" (service/README.md, "Several
+# daemons as one service"); a criterion without partitions allows only the default one, where unaddressed
+# requests go. "*" allows any partition (and, as a pattern, the default one).
+instance_requests() {  # ROLE
+  local tag
+  case "$1" in service) tag=subscribe ;; motion-client) tag=publish ;; *) return 0 ;; esac
+  printf '        <%s><topics><topic>contimo_request</topic></topics><partitions><partition>*</partition></partitions></%s>\n' \
+    "$tag" "$tag"
+}
+
 make_identity() {  # CELLDIR ORG NAME ROLE [expired]
   local cell=$1 org=$2 name=$3 role=$4 when=${5:-} dir=$1/$3
   local -a pub sub
@@ -148,6 +158,7 @@ make_identity() {  # CELLDIR ORG NAME ROLE [expired]
         <domains><id_range><min>$domain_min</min><max>$domain_max</max></id_range></domains>
 $(topics publish "${pub[@]}")
 $(topics subscribe "${sub[@]}")
+$(instance_requests "$role")
       </allow_rule>
       <default>DENY</default>
     </grant>

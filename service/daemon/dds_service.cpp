@@ -11,13 +11,16 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <spdlog/spdlog.h>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <unistd.h>
 
 #include "contimo_idl/guarded_types.hpp"
+#include "contimo_wire/instance.hpp"
 #include "contimo_wire/participant.hpp"
 #include "contimo_wire/qos.hpp"
+#include "contimo_wire/wire.hpp"
 #include "announcer.hpp"
 #include "reply_router.hpp"
 
@@ -80,10 +83,32 @@ class DiscoveryListener final : public fdds::DomainParticipantListener {
     if (Engine* e = engine.load()) e->participant_gone(prefix);
   }
 
-  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+  //! Whether this daemon reads unaddressed requests (then another daemon doing so too is worth a warning).
+  bool unaddressed = false;
+  std::atomic<bool> warned_unaddressed{false};
+
+  //! Another daemon reading requests in the default partition: a client that names no instance gets two answers.
+  void check_unaddressed(const fdds::DomainParticipant* self, const eprosima::fastrtps::rtps::ReaderProxyData& reader) {
+    if (!unaddressed || reader.topicName().to_string() != wire::request_topic) return;
+    if (self && reader.guid().guidPrefix == self->guid().guidPrefix) return;  // a discovery server relays our own
+    bool default_partition = reader.m_qos.m_partition.empty();
+    for (const auto& name : reader.m_qos.m_partition.names()) default_partition |= name.empty();
+    if (default_partition && !warned_unaddressed.exchange(true)) {
+      std::ostringstream who;
+      who << reader.guid().guidPrefix;
+      spdlog::warn("another request reader takes unaddressed requests on this domain (participant {}): clients "
+                   "that name no instance get an answer from each; start all daemons but one with "
+                   "--unaddressed no",
+                   who.str());
+    }
+  }
+
+  void on_subscriber_discovery(fdds::DomainParticipant* self,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    if (info.status == Info::DISCOVERED_READER) check_unaddressed(self, info.info);
     ReplyRouter* r = router.load();
     if (!r) return;
-    using Info = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
     if (info.status == Info::DISCOVERED_READER || info.status == Info::CHANGED_QOS_READER)
       r->reader_discovered(info.info.topicName().to_string(), info.info.typeName().to_string(), info.info.guid());
     else if (info.status == Info::REMOVED_READER)
@@ -96,6 +121,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  fdds::Subscriber* request_subscriber = nullptr;  // in this instance's partition (and the default one)
   fdds::Topic* request_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
   fdds::DataReader* request_reader = nullptr;
@@ -120,6 +146,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     wire::ParticipantOptions options{config.profile, config.domain, "contimod " + config.instance_id, &discovery,
                                      fdds::StatusMask::none()};
     options.require_security = config.require_security;
+    discovery.unaddressed = config.unaddressed;
     const wire::ParticipantEntities dds = wire::create_participant(options);
     profile = dds.profile;
     participant = dds.participant;
@@ -135,12 +162,18 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     discovery.engine.store(engine.get());
     status_writer =
         check_created(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
+    // Requests addressed to this instance come through its partition; with `unaddressed`, also those of clients
+    // that name none (the default partition, "" in a list). A writer matches the reader when one name matches.
+    fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+    sq.partition().push_back(wire::instance_partition(config.instance_id).c_str());
+    if (config.unaddressed) sq.partition().push_back("");
+    request_subscriber = check_created(participant->create_subscriber(sq), "request subscriber");
   }
 
   void start() {
     engine->start();
     // The reader comes last: requests arrive only once the workers and the reply writer exist.
-    request_reader = check_created(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
+    request_reader = check_created(request_subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
                                    "request reader");
     status_thread = std::thread([this] { status_loop(); });
   }
@@ -165,13 +198,14 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     if (participant) {
       if (request_reader) {
         request_reader->set_listener(nullptr);
-        subscriber->delete_datareader(request_reader);
+        request_subscriber->delete_datareader(request_reader);
       }
       if (status_writer) publisher->delete_datawriter(status_writer);
       discovery.router.store(nullptr);
       if (router) router->stop();
       discovery.announcer.store(nullptr);
       if (announcer) announcer->stop();
+      participant->delete_subscriber(request_subscriber);
       participant->delete_subscriber(subscriber);
       participant->delete_publisher(publisher);
       participant->delete_topic(status_topic);
@@ -308,6 +342,10 @@ DdsService::DdsService(DaemonConfig config) : config_(std::move(config)) {
     gethostname(host, sizeof host - 1);
     config_.instance_id = std::string(host) + "-" + std::to_string(getpid());
   }
+  if (!wire::valid_client_id(config_.instance_id))
+    throw std::runtime_error("--instance-id must be 1.." + std::to_string(wire::max_id_length) +
+                             " letters, digits, '.', '_' or '-' (it names a DDS partition): '" +
+                             config_.instance_id + "'");
   impl_ = std::make_unique<Impl>(config_);
 }
 

@@ -19,7 +19,10 @@ struct DaemonConfig {
   EngineConfig engine;
   std::chrono::milliseconds status_period{1000};
   std::chrono::seconds stats_log_period{10};
-  std::string instance_id;  //!< empty: host-pid
+  std::string instance_id;  //!< empty: host-pid; [A-Za-z0-9._-], its request partition's name (contimo_wire/instance.hpp)
+  //! Also read requests that name no instance (the default partition). With several daemons on a domain at most
+  //! one may, or a client that names none gets one answer from each.
+  bool unaddressed = true;
   std::size_t max_clients = 1024;  //!< reply writers (one per client) at once; beyond, the least recently used goes
   std::size_t routes_per_participant = 4;  //!< reply routes of one DDS participant (a Client has one)
   bool require_security = false;   //!< refuse to start without the DDS Security plugins (secure profiles imply it)

@@ -64,7 +64,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--require-security", c.require_security,
                "Refuse to start unless the participant has the DDS Security plugins (implied by a secure profile)");
-  app.add_option("--instance-id", c.instance_id, "Name on the status topic (default: host-pid)");
+  app.add_option("--instance-id", c.instance_id,
+                 "Name on the status topic and of this daemon's request partition (default: host-pid)");
+  app.add_option("--unaddressed", c.unaddressed,
+                 "Also take requests that name no instance (yes/no); with several daemons, at most one: yes")
+      ->capture_default_str();
   app.add_option("--stats-s", stats_s, "Log a stats line every N seconds (0: never)")->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
       ->capture_default_str()->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));

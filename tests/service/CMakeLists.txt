@@ -163,6 +163,22 @@ add_dependencies(test_service_churn contimod contimo contimo-load)
 contimo_target_options(test_service_churn)
 gtest_discover_tests(test_service_churn DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+# Three daemons as one service on one feature domain (README.md, "Several daemons as one service"): answered once,
+# spread, a SIGKILLed and a SIGTERMed instance (RUN_SERIAL: three daemons and a timed failover window; ~15 s).
+add_executable(test_service_multi test_multi.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_multi PRIVATE contimo::client GTest::gtest_main)
+target_include_directories(test_service_multi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_service_multi PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>")
+add_dependencies(test_service_multi contimod)
+contimo_target_options(test_service_multi)
+gtest_discover_tests(test_service_multi DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service" TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+# The same across three network namespaces joined by a bridge (netns_multi.sh, simple discovery). Root only (exit
+# 77 elsewhere); about 15 s.
+add_test(NAME service.netns.ThreeHosts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_multi.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>)
+set_tests_properties(service.netns.ThreeHosts PROPERTIES LABELS netns TIMEOUT 120 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 add_test(NAME service.soak.OneMillionRequests
          COMMAND test_service_churn --gtest_also_run_disabled_tests --gtest_filter=Soak.DISABLED_OneMillionRequestsFromSixteenClients)
 set_tests_properties(service.soak.OneMillionRequests PROPERTIES LABELS soak TIMEOUT 900 RUN_SERIAL TRUE

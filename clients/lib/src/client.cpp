@@ -15,6 +15,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <deque>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <random>
 #include <stdexcept>
@@ -23,6 +24,7 @@
 #include <unordered_set>
 
 #include "contimoPubSubTypes.h"
+#include "contimo_wire/instance.hpp"
 #include "contimo_wire/participant.hpp"
 #include "contimo_wire/profile.hpp"
 #include "contimo_wire/qos.hpp"
@@ -83,15 +85,70 @@ std::future<Result> ready(Result r) {
   return p.get_future();
 }
 
+//! Operations that may be solved twice without harm: re-sent to another instance when theirs goes (failover).
+bool resendable(contimo_msgs::Operation op) {
+  switch (op) {
+    case contimo_msgs::OP_PING:
+    case contimo_msgs::OP_IK:
+    case contimo_msgs::OP_FK:
+    case contimo_msgs::OP_DESCRIBE:
+    case contimo_msgs::OP_PLAN:
+    case contimo_msgs::OP_EVALUATE:
+      return true;
+    default:  // a job start is not repeated (it would start a second job); result and cancel belong to its owner
+      return false;
+  }
+}
+
+//! A status sample older than this says its instance is gone (it publishes every second) before the DDS lease
+//! (5 s in the loopback profile) does: no new call is sent to it.
+constexpr auto status_stale = std::chrono::milliseconds(2500);
+
 }  // namespace
 
-struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
+struct Client::Impl final : fdds::DataReaderListener {
+  //! One daemon instance and this client's request writer in its partition ("" is the default partition).
+  struct Instance final : fdds::DataWriterListener {
+    Impl* impl = nullptr;
+    std::string id;
+    fdds::Publisher* publisher = nullptr;
+    fdds::DataWriter* writer = nullptr;
+    // Written by Fast DDS's discovery thread without `mutex` (it may hold the writer's locks there).
+    std::atomic<int> matched{0};
+    std::atomic<uint64_t> match_epoch{0};
+    std::atomic<bool> lost{false};  // its reader unmatched: the reaper re-sends or fails its calls
+    // Under Impl::mutex.
+    uint64_t ready_epoch = ~uint64_t{0};  // the match epochs a ping was answered in
+    uint64_t ready_reader_epoch = ~uint64_t{0};
+    uint64_t draining_epoch = ~uint64_t{0};  // the match epoch it answered shutting_down in (a restart clears it)
+    bool probing = false;
+    uint64_t probe_epoch = ~uint64_t{0};
+    Millis probe_wait{50};
+    Clock::time_point next_probe{};
+    int outstanding = 0;  // this client's calls waiting for it
+
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+      matched.store(s.current_count);
+      if (s.current_count_change != 0) match_epoch.fetch_add(1);  // a daemon came or went: handshake again
+      // Its request reader went (it stopped, or its lease expired): nothing sent to it is answered any more.
+      if (s.current_count == 0 && s.current_count_change < 0) lost.store(true);
+      impl->wake();
+    }
+  };
+
   struct Pending {
     std::promise<Result> promise;
     Clock::time_point sent;
     Clock::time_point deadline;
     eprosima::fastrtps::rtps::SampleIdentity identity;
+    eprosima::fastrtps::rtps::SampleIdentity previous;  // before a re-send: its late answer is not misrouted
     bool probe = false;  // a handshake ping: not counted as sent, lost or late
+    Instance* instance = nullptr;
+    std::optional<contimo_msgs::Request> request;  // kept for a re-send (resendable operations)
+    std::optional<Result> held;  // a shutting_down answer, given to the caller if no other instance can take it
+    bool resend = false;
+    int resent = 0;
+    uint64_t probe_epoch_seen = 0, reader_epoch_seen = 0;  // a probe: the match epochs it was sent in
   };
 
   ClientOptions options;
@@ -101,34 +158,50 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
   fdds::Topic* request_topic = nullptr;
   fdds::Topic* reply_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
-  fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reader = nullptr;
   fdds::DataReader* status_reader = nullptr;
-  std::mutex status_mutex;
 
-  std::mutex mutex;  // pending, next_id, the write itself (so a reply never precedes its entry), feedback
+  struct StatusListener final : fdds::DataReaderListener {
+    Impl* impl = nullptr;
+    void on_data_available(fdds::DataReader* r) override { impl->take_status(r); }
+  } status_listener;
+  mutable std::mutex status_mutex;  // statuses (taken after `mutex` when both are held)
+  std::condition_variable status_cv;
+  struct Seen {
+    contimo_msgs::ServiceStatus status;
+    Clock::time_point at;
+  };
+  std::map<std::string, Seen> statuses;
+
+  mutable std::mutex mutex;  // pending, instances, next_id, the write itself (a reply never precedes its entry)
+  std::condition_variable serving_cv;
   std::function<void(const JobInfo&)> feedback;  // job progress (called under `mutex`)
+  std::map<std::string, std::unique_ptr<Instance>> instances;
+  std::map<uint64_t, Instance*> job_owner;  // jobs this client started, and where (bounded by job_order)
+  std::deque<uint64_t> job_order;
   std::map<uint64_t, Pending> pending;
   std::unordered_set<uint64_t> expired;  // remember_expired()
   std::deque<uint64_t> expired_order;
   uint64_t next_id = 0;
+  uint64_t round_robin = 0;
   Counters counters;
-
-  std::mutex match_mutex;
-  std::condition_variable match_cv;
-  int writer_matched = 0, reader_matched = 0;
-  bool is_ready = false;  // matched and a ping answered since the last (re)match
-  std::mutex handshake_mutex;
+  std::atomic<uint64_t> reader_epoch{0};  // our reply reader's match count changed
+  std::atomic<int> reader_matched{0};
 
   std::thread reaper;
   std::mutex reaper_mutex;
   std::condition_variable reaper_cv;
   bool quit = false;
 
+  bool spreading() const { return options.instance.empty() && options.spread != Spread::unaddressed; }
+
   explicit Impl(ClientOptions o) : options(std::move(o)) {
     if (options.client_id.empty()) options.client_id = make_client_id(client_id_prefix(options.profile));
     if (!wire::valid_client_id(options.client_id))
       throw std::runtime_error("client_id must be 1.." + std::to_string(wire::max_id_length) +
+                               " letters, digits, '.', '_' or '-'");
+    if (!options.instance.empty() && !wire::valid_client_id(options.instance))
+      throw std::runtime_error("an instance id is 1.." + std::to_string(wire::max_id_length) +
                                " letters, digits, '.', '_' or '-'");
     const wire::ParticipantEntities dds = wire::create_participant(
         {options.profile, options.domain, "contimo client " + options.client_id});
@@ -143,8 +216,10 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
                                 "reply topic");
     reader = check_created(subscriber->create_datareader(reply_topic, wire::reply_reader_qos(), this),
                            "reply reader");
-    writer = check_created(publisher->create_datawriter(request_topic, wire::request_writer_qos(), this),
-                           "request writer");
+    status_listener.impl = this;
+    status_reader = check_created(
+        subscriber->create_datareader(status_topic, wire::status_reader_qos(), &status_listener), "status reader");
+    if (!spreading()) add_instance(options.instance);  // named, or "" (the default partition)
     reaper = std::thread([this] { reap_loop(); });
   }
 
@@ -155,16 +230,20 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     }
     reaper_cv.notify_all();
     if (reaper.joinable()) reaper.join();
-    if (reader) reader->set_listener(nullptr);
-    if (writer) writer->set_listener(nullptr);
+    reader->set_listener(nullptr);
+    status_reader->set_listener(nullptr);
     {
       std::lock_guard<std::mutex> lock(mutex);
       for (auto& [id, p] : pending) p.promise.set_value(immediate(Code::timeout, "the client was closed"));
       pending.clear();
     }
-    if (status_reader) subscriber->delete_datareader(status_reader);
+    subscriber->delete_datareader(status_reader);
     subscriber->delete_datareader(reader);
-    publisher->delete_datawriter(writer);
+    for (auto& [id, inst] : instances) {
+      inst->writer->set_listener(nullptr);
+      inst->publisher->delete_datawriter(inst->writer);
+      if (inst->publisher != publisher) participant->delete_publisher(inst->publisher);
+    }
     participant->delete_subscriber(subscriber);
     participant->delete_publisher(publisher);
     participant->delete_topic(status_topic);
@@ -173,27 +252,99 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   }
 
-  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
-    {
-      std::lock_guard<std::mutex> lock(match_mutex);
-      writer_matched = s.current_count;
-      if (s.current_count_change != 0) is_ready = false;  // a daemon came or went: handshake again
-      match_cv.notify_all();
+  void wake() { serving_cv.notify_all(); }
+
+  //! A request writer for one instance: in its partition, or the shared publisher (default partition) for "".
+  //! Called without `mutex`: entity creation takes Fast DDS locks its callbacks hold while they wait for ours.
+  void add_instance(const std::string& id) {
+    auto inst = std::make_unique<Instance>();
+    inst->impl = this;
+    inst->id = id;
+    inst->publisher = publisher;
+    if (!id.empty()) {
+      fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
+      pq.partition().push_back(wire::instance_partition(id).c_str());
+      inst->publisher = check_created(participant->create_publisher(pq), "instance publisher");
     }
-    // The daemon's request reader went (it stopped, or its lease expired): nothing sent is answered any more.
-    // Fail those calls now rather than at their timeouts.
-    if (s.current_count == 0 && s.current_count_change < 0) fail_pending(Code::shutting_down,
-        "the contimod service went away before answering (its request reader unmatched)");
+    inst->writer = check_created(
+        inst->publisher->create_datawriter(request_topic, wire::request_writer_qos(), inst.get()), "request writer");
+    std::lock_guard<std::mutex> lock(mutex);
+    instances.emplace(id, std::move(inst));
   }
 
-  void fail_pending(Code code, const std::string& message) {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto& [id, p] : pending) {
-      p.promise.set_value(immediate(code, message));
-      if (!p.probe) ++counters.lost;
-      remember_expired(id);
+  void take_status(fdds::DataReader* r) {
+    contimo_msgs::ServiceStatus st;
+    fdds::SampleInfo info;
+    std::lock_guard<std::mutex> lock(status_mutex);
+    while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) statuses[st.instance_id()] = Seen{st, Clock::now()};
+    status_cv.notify_all();
+  }
+
+  //! A ping answered since its request writer last (re)matched. Unaddressed, also since our reply reader last
+  //! (re)matched: any daemon may be the one answering. An instance's own writer re-matches when it restarts;
+  //! another daemon's reply writer coming or going says nothing about it (a killed one must not hold up the rest).
+  bool handshaken(const Instance& inst) const {
+    return inst.ready_epoch == inst.match_epoch.load() &&
+           (!inst.id.empty() || inst.ready_reader_epoch == reader_epoch.load());
+  }
+
+  //! Serving: matched and handshaken; when spreading, also not draining and its status fresh.
+  bool serving(const Instance& inst, Clock::time_point now) const {
+    if (inst.matched.load() == 0 || !handshaken(inst)) return false;
+    if (!spreading()) return true;  // one instance to ask: it answers for itself, shutting_down included
+    if (inst.draining_epoch == inst.match_epoch.load()) return false;
+    std::lock_guard<std::mutex> lock(status_mutex);
+    auto it = statuses.find(inst.id);
+    return it == statuses.end() || (!it->second.status.shutting_down() && now - it->second.at < status_stale);
+  }
+
+  int32_t queued(const Instance& inst) const {
+    std::lock_guard<std::mutex> lock(status_mutex);
+    auto it = statuses.find(inst.id);
+    return it == statuses.end() ? 0 : it->second.status.queue_depth() + it->second.status.in_flight();
+  }
+
+  //! The instance the policy picks among the serving ones (under `mutex`), or null.
+  Instance* choose(Clock::time_point now, const Instance* avoid = nullptr) {
+    std::vector<Instance*> up;
+    for (auto& [id, inst] : instances)
+      if (inst.get() != avoid && serving(*inst, now)) up.push_back(inst.get());
+    if (up.empty()) return nullptr;
+    if (up.size() == 1 || !spreading()) return up.front();
+    switch (options.spread) {
+      case Spread::round_robin:
+        return up[round_robin++ % up.size()];
+      case Spread::least_queued: {
+        Instance* best = nullptr;
+        std::pair<int, int32_t> best_load{};
+        for (Instance* i : up) {
+          const std::pair<int, int32_t> load{i->outstanding, queued(*i)};
+          if (!best || load < best_load) best = i, best_load = load;
+        }
+        return best;
+      }
+      default: {  // affinity: the same instance for this client while it serves (rendezvous hashing)
+        Instance* best = nullptr;
+        std::size_t best_hash = 0;
+        for (Instance* i : up) {
+          const std::size_t h = std::hash<std::string>{}(options.client_id + "/" + i->id);
+          if (!best || h > best_hash) best = i, best_hash = h;
+        }
+        return best;
+      }
     }
-    pending.clear();
+  }
+
+  //! Ends a call without (or, `answered`, with a held) reply from its instance.
+  void fail(uint64_t id, Pending& p, Result r, bool answered = false) {
+    if (p.instance) --p.instance->outstanding;
+    r.instance = p.instance ? p.instance->id : std::string();
+    r.resent = p.resent;
+    p.promise.set_value(std::move(r));
+    if (!p.probe) ++(answered ? counters.replies : counters.lost);
+    if (p.probe && p.instance) p.instance->probing = false;
+    remember_expired(id);
   }
 
   //! Ids of calls that ended without a reply (bounded): a reply for one of them is late, any other unknown id
@@ -205,11 +356,11 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
       expired_order.pop_front();
     }
   }
+
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
-    std::lock_guard<std::mutex> lock(match_mutex);
-    reader_matched = s.current_count;
-    if (s.current_count_change != 0) is_ready = false;
-    match_cv.notify_all();
+    reader_matched.store(s.current_count);
+    if (s.current_count_change != 0) reader_epoch.fetch_add(1);
+    wake();
   }
 
   void on_data_available(fdds::DataReader* r) override {
@@ -237,89 +388,178 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
         }
         continue;
       }
-      if (!(info.related_sample_identity == it->second.identity)) {
-        ++counters.misrouted;
+      Pending& p = it->second;
+      if (!(info.related_sample_identity == p.identity)) {
+        if (p.resent > 0 && info.related_sample_identity == p.previous) ++counters.late;  // the instance it left
+        else ++counters.misrouted;
         continue;
       }
       Result res;
       res.code = static_cast<Code>(reply.status());
       res.message = reply.message();
       res.request_id = reply.request_id();
-      res.round_trip_us = std::chrono::duration<double, std::micro>(now - it->second.sent).count();
+      res.round_trip_us = std::chrono::duration<double, std::micro>(now - p.sent).count();
       if (reply.op() == contimo_msgs::OP_IK || reply.op() == contimo_msgs::OP_FK) {
         res.solution = wire::to_solution(reply);
         res.solve_time_us = reply.solve_time_us();
       }
       res.description = std::move(reply.description());
+      if (p.instance && res.code == Code::shutting_down) p.instance->draining_epoch = p.instance->match_epoch.load();
+      if (p.probe && p.instance) {
+        p.instance->probing = false;
+        if (res.code != Code::shutting_down) {
+          p.instance->ready_epoch = p.probe_epoch_seen;
+          p.instance->ready_reader_epoch = p.reader_epoch_seen;
+          serving_cv.notify_all();
+        }
+      }
+      if (res.code == Code::shutting_down && p.request && !p.probe) {
+        p.held = std::move(res);  // the reaper re-sends it elsewhere, or gives this answer
+        p.resend = true;
+        continue;
+      }
+      if (!reply.job().empty() && reply.op() == contimo_msgs::OP_JOB_START && p.instance) {
+        job_owner[reply.job()[0].job_id()] = p.instance;
+        job_order.push_back(reply.job()[0].job_id());
+        while (job_order.size() > 4096) {
+          job_owner.erase(job_order.front());
+          job_order.pop_front();
+        }
+      }
       if (!reply.kinetostatic().empty() || !reply.constrained().empty() || !reply.plan().empty() ||
           !reply.job().empty())
         res.reply = std::make_shared<const RawReply>(RawReply{std::move(reply)});
-      if (!it->second.probe) ++counters.replies;
-      it->second.promise.set_value(std::move(res));
+      if (!p.probe) ++counters.replies;
+      if (p.instance) {
+        --p.instance->outstanding;
+        res.instance = p.instance->id;
+      }
+      res.resent = p.resent;
+      p.promise.set_value(std::move(res));
       pending.erase(it);
+    }
+  }
+  //! New instances on the status topic get a request writer (spreading only; never under `mutex`).
+  void add_new_instances() {
+    if (!spreading()) return;
+    std::vector<std::string> seen, fresh;
+    {
+      std::lock_guard<std::mutex> slock(status_mutex);
+      for (const auto& [id, st] : statuses)
+        if (!st.status.shutting_down() && wire::valid_client_id(id)) seen.push_back(id);
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);  // after status_mutex, never inside it
+      for (const std::string& id : seen)
+        if (!instances.count(id) && instances.size() + fresh.size() < 64) fresh.push_back(id);
+    }
+    for (const std::string& id : fresh) add_instance(id);
+  }
+
+  //! Handshake: a matched instance is served once it answered a ping in its current match epochs (until then
+  //! its reply writer may not know our reader). Probes start short (50 ms) and back off to 400 ms.
+  void probe_instances(Clock::time_point now) {
+    if (reader_matched.load() == 0) return;
+    for (auto& [id, inst] : instances) {
+      Instance& i = *inst;
+      const uint64_t epoch = i.match_epoch.load();
+      if (i.matched.load() == 0 || i.probing || now < i.next_probe || handshaken(i)) continue;
+      if (i.probe_epoch != epoch) i.probe_wait = Millis(50), i.probe_epoch = epoch;
+      CallOptions o;
+      o.timeout = i.probe_wait;
+      i.next_probe = now + i.probe_wait;
+      i.probe_wait = std::min(i.probe_wait * 2, Millis(400));
+      contimo_msgs::Request ping;
+      ping.op(contimo_msgs::OP_PING);
+      i.probing = true;
+      write_new(std::move(ping), o, true, &i);  // its future is dropped: the reply marks the instance ready
+    }
+  }
+
+  //! Calls whose instance went or drained: re-sent to another serving one while their deadline allows, else
+  //! failed at once (shutting_down, or the instance's own answer).
+  void fail_over(Clock::time_point now) {
+    std::unordered_set<Instance*> gone;
+    for (auto& [id, inst] : instances)
+      if (inst->lost.exchange(false)) gone.insert(inst.get());
+    for (auto it = pending.begin(); it != pending.end();) {
+      Pending& p = it->second;
+      const bool lost = gone.count(p.instance) > 0;
+      if (!lost && !p.resend) {
+        ++it;
+        continue;
+      }
+      Instance* to = (p.request && !p.probe && now < p.deadline) ? choose(now, p.instance) : nullptr;
+      if (to && rewrite(p, to)) {
+        p.resend = false;
+        ++it;
+        continue;
+      }
+      const bool answered = p.held.has_value();
+      Result r = answered ? std::move(*p.held)
+                          : immediate(Code::shutting_down,
+                                      lost ? "the contimod instance went away before answering (its request reader "
+                                             "unmatched)"
+                                           : "the contimod instance is shutting down");
+      fail(it->first, p, std::move(r), answered);
+      it = pending.erase(it);
     }
   }
 
   void reap_loop() {
-    std::unique_lock<std::mutex> lock(reaper_mutex);
-    while (!reaper_cv.wait_for(lock, std::chrono::milliseconds(5), [this] { return quit; })) {
+    std::unique_lock<std::mutex> rlock(reaper_mutex);
+    while (!reaper_cv.wait_for(rlock, std::chrono::milliseconds(5), [this] { return quit; })) {
+      add_new_instances();
       const auto now = Clock::now();
-      std::lock_guard<std::mutex> plock(mutex);
+      std::lock_guard<std::mutex> lock(mutex);
+      fail_over(now);
       for (auto it = pending.begin(); it != pending.end();) {
         if (now >= it->second.deadline) {
-          it->second.promise.set_value(immediate(Code::timeout, "no reply within the timeout"));
-          if (!it->second.probe) ++counters.lost;
-          remember_expired(it->first);
+          fail(it->first, it->second, immediate(Code::timeout, "no reply within the timeout"));
           it = pending.erase(it);
         } else {
           ++it;
         }
       }
+      probe_instances(now);
     }
   }
 
-  bool wait_matched(Clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(match_mutex);
-    return match_cv.wait_until(lock, deadline, [this] { return writer_matched > 0 && reader_matched > 0; });
+  //! Writes a pending call's request through an instance's writer (under `mutex`).
+  bool write_to(Pending& p, contimo_msgs::Request& request, Instance* inst) {
+    eprosima::fastrtps::rtps::WriteParams params;
+    bool written = false;
+    try {
+      written = inst->writer->write(&request, params);
+    } catch (const std::exception&) {  // e.g. a sequence over its IDL bound
+      written = false;
+    }
+    if (!written) return false;
+    p.identity = params.sample_identity();
+    p.instance = inst;
+    ++inst->outstanding;
+    return true;
   }
 
-  //! Matched both ways and one ping answered: until then the daemon's writer may not know our reader.
-  bool ensure_ready(Clock::time_point deadline) {
-    {
-      std::lock_guard<std::mutex> lock(match_mutex);
-      if (is_ready) return true;
-    }
-    std::lock_guard<std::mutex> hs(handshake_mutex);
-    Millis probe_wait(50);
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(match_mutex);
-        if (is_ready) return true;
-      }
-      if (!wait_matched(deadline)) return false;
-      const auto now = Clock::now();
-      if (now >= deadline) return false;
-      // Short first tries: a probe lost in discovery is retried soon, within a 1 s health check.
-      CallOptions o;
-      o.timeout = std::min(probe_wait, std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
-      probe_wait = std::min(probe_wait * 2, Millis(400));
-      contimo_msgs::Request ping;
-      ping.op(contimo_msgs::OP_PING);
-      Result r = send(std::move(ping), o, true).get();
-      if (r.code != Code::timeout) {
-        std::lock_guard<std::mutex> lock(match_mutex);
-        is_ready = true;
-        return true;
-      }
-    }
+  //! Failover: the same request (same id) to another instance.
+  bool rewrite(Pending& p, Instance* to) {
+    Instance* from = p.instance;
+    const auto previous = p.identity;
+    if (!write_to(p, *p.request, to)) return false;
+    if (from) --from->outstanding;
+    p.previous = previous;
+    p.held.reset();
+    ++p.resent;
+    ++counters.resent;
+    return true;
   }
 
-  std::future<Result> send(contimo_msgs::Request request, const CallOptions& o, bool probe = false) {
+  //! A new call to `inst` (under `mutex`).
+  std::future<Result> write_new(contimo_msgs::Request request, const CallOptions& o, bool probe, Instance* inst) {
     request.client_id(options.client_id);
     request.warm_start(o.warm_start);
     request.model(static_cast<contimo_msgs::Model>(o.model));  // the same numbers (enum_mirrors.cpp)
     request.deadline_ns(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(o.deadline).count()));
-    std::lock_guard<std::mutex> lock(mutex);
     const uint64_t id = ++next_id | (probe ? probe_bit : 0);
     request.request_id(id);
     const auto sent = Clock::now();
@@ -328,38 +568,82 @@ struct Client::Impl final : fdds::DataReaderListener, fdds::DataWriterListener {
     p.sent = sent;
     p.deadline = sent + o.timeout;
     p.probe = probe;
+    p.probe_epoch_seen = inst->match_epoch.load();
+    p.reader_epoch_seen = reader_epoch.load();
     std::future<Result> f = p.promise.get_future();
-    eprosima::fastrtps::rtps::WriteParams params;
-    bool written = false;
-    try {
-      written = writer->write(&request, params);
-    } catch (const std::exception&) {  // e.g. a sequence over its IDL bound
-      written = false;
-    }
-    if (!written) {
+    if (!probe && resendable(request.op()) && spreading()) p.request = request;
+    if (!write_to(p, request, inst)) {
+      if (probe) inst->probing = false;
       p.promise.set_value(immediate(Code::invalid_request, "the request could not be serialised or written"));
       pending.erase(id);
       return f;
     }
-    p.identity = params.sample_identity();
     ++(probe ? counters.probes : counters.sent);
     return f;
   }
 
-  std::future<Result> call(contimo_msgs::Request request, const CallOptions& o) {
-    if (!ensure_ready(Clock::now() + o.timeout)) {
-      std::lock_guard<std::mutex> lock(mutex);
-      ++counters.lost;
-      return client::ready(immediate(Code::timeout, "the contimod service was not found within the timeout"));
+  //! The instance a call goes to: a job's own for its result and cancel, else the policy's; waits for one to
+  //! serve until the deadline (under `lock`).
+  Instance* pick(const contimo_msgs::Request& request, Clock::time_point deadline, std::unique_lock<std::mutex>& lock,
+                 std::string& why) {
+    const bool job_call = request.op() == contimo_msgs::OP_JOB_RESULT || request.op() == contimo_msgs::OP_JOB_CANCEL;
+    for (;;) {
+      const auto now = Clock::now();
+      const auto owner = job_call && spreading() ? job_owner.find(request.job_id()) : job_owner.end();
+      if (owner != job_owner.end()) {
+        if (serving(*owner->second, now)) return owner->second;
+        if (owner->second->matched.load() == 0 && now - owner->second->next_probe > std::chrono::seconds(1)) {
+          why = "the contimod instance that started the job (" + owner->second->id + ") is gone";
+          return nullptr;
+        }
+      } else if (Instance* i = choose(now)) {
+        return i;
+      }
+      if (now >= deadline) return nullptr;
+      serving_cv.wait_until(lock, std::min(deadline, now + Millis(5)));
     }
-    return send(std::move(request), o);
+  }
+
+  std::future<Result> call(contimo_msgs::Request request, const CallOptions& o) {
+    std::unique_lock<std::mutex> lock(mutex);
+    std::string why = "the contimod service was not found within the timeout";
+    Instance* inst = pick(request, Clock::now() + o.timeout, lock, why);
+    if (!inst) {
+      ++counters.lost;
+      return client::ready(immediate(Code::timeout, why));
+    }
+    return write_new(std::move(request), o, false, inst);
   }
 };
 
 Client::Client(ClientOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 Client::~Client() = default;
 
-bool Client::wait_for_service(Millis timeout) { return impl_->ensure_ready(Clock::now() + timeout); }
+bool Client::wait_for_service(Millis timeout) { return wait_for_instances(1, timeout); }
+
+bool Client::wait_for_instances(std::size_t count, Millis timeout) {
+  Impl& m = *impl_;
+  const auto deadline = Clock::now() + timeout;
+  std::unique_lock<std::mutex> lock(m.mutex);
+  for (;;) {
+    const auto now = Clock::now();
+    std::size_t n = 0;
+    for (const auto& [id, inst] : m.instances) n += m.serving(*inst, now) ? 1 : 0;
+    if (n >= count) return true;
+    if (now >= deadline) return false;
+    m.serving_cv.wait_until(lock, std::min(deadline, now + Millis(5)));
+  }
+}
+
+std::vector<std::string> Client::instances() const {
+  Impl& m = *impl_;
+  std::lock_guard<std::mutex> lock(m.mutex);
+  std::vector<std::string> out;
+  const auto now = Clock::now();
+  for (const auto& [id, inst] : m.instances)
+    if (m.serving(*inst, now)) out.push_back(id);
+  return out;
+}
 
 std::future<Result> Client::ik_async(const std::string& robot, const IkRequest& request, const CallOptions& o) {
   contimo_msgs::Request r;
@@ -406,25 +690,33 @@ Result Client::describe(const std::string& robot, const CallOptions& o) { return
 
 std::vector<ServiceStatus> Client::status(Millis timeout) {
   Impl& m = *impl_;
-  std::lock_guard<std::mutex> lock(m.status_mutex);
-  if (!m.status_reader)
-    m.status_reader = check_created(m.subscriber->create_datareader(m.status_topic, wire::status_reader_qos()),
-                                    "status reader");
-  std::map<std::string, contimo_msgs::ServiceStatus> latest;
+  std::unique_lock<std::mutex> lock(m.status_mutex);
+  // The first sample, then a little longer: every instance's last sample comes as its writer matches.
   const auto deadline = Clock::now() + timeout;
-  while (latest.empty()) {
-    const auto left = deadline - Clock::now();
-    if (left <= Clock::duration::zero()) break;
-    eprosima::fastrtps::Duration_t wait(std::chrono::duration<double>(left).count());
-    if (!m.status_reader->wait_for_unread_message(wait)) break;
-    contimo_msgs::ServiceStatus st;
-    fdds::SampleInfo info;
-    while (m.status_reader->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) latest[st.instance_id()] = st;
-  }
+  if (m.status_cv.wait_until(lock, deadline, [&m] { return !m.statuses.empty(); }))
+    m.status_cv.wait_until(lock, std::min(deadline, Clock::now() + Millis(300)), [] { return false; });
   std::vector<ServiceStatus> out;
-  for (const auto& [id, st] : latest) out.push_back(raw::to_service_status(st));
+  const auto now = Clock::now();
+  for (const auto& [id, seen] : m.statuses)  // a daemon that went keeps its last sample here: not listed
+    if (now - seen.at < status_stale) out.push_back(raw::to_service_status(seen.status));
   return out;
+}
+
+const char* to_string(Spread s) {
+  switch (s) {
+    case Spread::affinity: return "affinity";
+    case Spread::round_robin: return "round-robin";
+    case Spread::least_queued: return "least-queued";
+    case Spread::unaddressed: return "unaddressed";
+  }
+  return "affinity";
+}
+
+Spread parse_spread(const std::string& name) {
+  for (Spread s : {Spread::affinity, Spread::round_robin, Spread::least_queued, Spread::unaddressed})
+    if (name == to_string(s)) return s;
+  throw std::invalid_argument("unknown spreading policy '" + name +
+                              "' (affinity, round-robin, least-queued, unaddressed)");
 }
 
 const std::string& Client::client_id() const { return impl_->options.client_id; }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "contimo/constrained_ik.hpp"
@@ -34,11 +35,30 @@ using wire::Code;
 using wire::JobState;
 using Millis = std::chrono::milliseconds;
 
+//! Which daemon instance takes a call when several serve one domain (README.md, "Several daemons").
+enum class Spread {
+  affinity,      //!< one instance per client (rendezvous hash of client and instance ids) while it serves:
+                 //!< the daemon's warm-start cache stays warm; another only when it goes or drains
+  round_robin,   //!< the serving instances in turn
+  least_queued,  //!< the fewest of this client's calls outstanding, then the shortest queue on the status topic
+  unaddressed,   //!< name no instance (the default DDS partition), as clients did before addressing: one daemon
+                 //!< started with `--unaddressed yes` answers
+};
+
 struct ClientOptions {
+  ClientOptions() = default;
+  ClientOptions(int domain_, std::string profile_ = {}, std::string client_id_ = {})
+      : domain(domain_), profile(std::move(profile_)), client_id(std::move(client_id_)) {}
   int domain = 0;
   std::string profile;    //!< XML profile; empty: the loopback profile; "none": Fast DDS defaults
   std::string client_id;  //!< empty: host-pid-counter-random (unique per Client); else [A-Za-z0-9._-]{1,128}
+  Spread spread = Spread::affinity;
+  std::string instance;   //!< non-empty: every call goes to this instance id only (`spread` is ignored)
 };
+
+//! "affinity", "round-robin", "least-queued", "unaddressed"; parse_spread throws std::invalid_argument.
+const char* to_string(Spread s);
+Spread parse_spread(const std::string& name);
 
 struct CallOptions {
   Millis timeout{2000};                  //!< no reply by then: Code::timeout (counted as lost)
@@ -67,6 +87,8 @@ struct Result {
   std::string description;     //!< describe: describe_json text (or a JSON array of robot names)
   double round_trip_us = 0.0;  //!< measured here, send to reply
   uint64_t request_id = 0;
+  std::string instance;        //!< the instance id that answered ("" unaddressed, or no answer)
+  int resent = 0;              //!< times this call was re-sent to another instance (failover)
   //! The whole reply when it carries a feature section (kinetostatic, constrained, plan, job); else null.
   //! Decode it with the *_of functions below.
   std::shared_ptr<const RawReply> reply;
@@ -81,6 +103,7 @@ struct Counters {
   uint64_t lost = 0;       //!< calls that timed out
   uint64_t late = 0;       //!< replies that arrived after their call timed out
   uint64_t misrouted = 0;  //!< replies it never asked for: another client's, injected, or a foreign sample identity
+  uint64_t resent = 0;     //!< calls re-sent to another instance after theirs went or drained (failover)
 };
 
 class Client {
@@ -91,8 +114,12 @@ class Client {
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
 
-  //! Waits until the daemon is matched and has answered a ping. False on timeout.
+  //! Waits until a daemon is matched and has answered a ping. False on timeout.
   bool wait_for_service(Millis timeout);
+  //! Waits until `count` instances serve (matched, a ping answered, not draining). False on timeout.
+  bool wait_for_instances(std::size_t count, Millis timeout);
+  //! The ids of the instances serving now, sorted ("" for the unaddressed service).
+  std::vector<std::string> instances() const;
 
   std::future<Result> ik_async(const std::string& robot, const IkRequest& request, const CallOptions& o = {});
   std::future<Result> fk_async(const std::string& robot, const FkRequest& request, const CallOptions& o = {});
