@@ -272,12 +272,21 @@ struct Client::Impl final : fdds::DataReaderListener {
     instances.emplace(id, std::move(inst));
   }
 
+  //! Fast DDS calls this holding the reader's own lock, and take_next_sample takes it again: the samples are
+  //! taken before `status_mutex` is locked, so that lock is never held while the reader's is taken (TSan).
   void take_status(fdds::DataReader* r) {
+    std::vector<contimo_msgs::ServiceStatus> taken;
     contimo_msgs::ServiceStatus st;
     fdds::SampleInfo info;
-    std::lock_guard<std::mutex> lock(status_mutex);
     while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) statuses[st.instance_id()] = Seen{st, Clock::now()};
+      if (info.valid_data) taken.push_back(st);
+    if (taken.empty()) return;
+    const Clock::time_point now = Clock::now();
+    std::lock_guard<std::mutex> lock(status_mutex);
+    for (auto& s : taken) {
+      std::string id = s.instance_id();  // before the move below (an assignment's right side goes first)
+      statuses[std::move(id)] = Seen{std::move(s), now};
+    }
     status_cv.notify_all();
   }
 
