@@ -16,7 +16,7 @@ using wire::JobState;
 
 class DdsCalibration final : public CalibrationRemote {
  public:
-  explicit DdsCalibration(const DdsOptions& o) : client_(client::ClientOptions{o.domain, o.profile, ""}) {
+  explicit DdsCalibration(const DdsOptions& o) : client_(client_options(o)) {
     call_.timeout = client::Millis(static_cast<int64_t>(o.timeout_s * 1000.0));
     if (!client_.wait_for_service(call_.timeout))
       throw std::runtime_error("contimod: no daemon answered within " + std::to_string(o.timeout_s) + " s (--local runs here)");

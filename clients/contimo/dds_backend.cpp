@@ -1,11 +1,13 @@
 #include "dds_backend.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "contimo_client/client.hpp"
+#include "contimo_wire/wire.hpp"
 #include "contimo_cli/status_json.hpp"
 #include "contimo_cli/dds_errors.hpp"
 
@@ -18,7 +20,7 @@ client::Millis millis(double s) { return client::Millis(static_cast<int64_t>(s *
 
 class DdsBackend final : public Backend {
  public:
-  explicit DdsBackend(const DdsOptions& o) : client_(client::ClientOptions{o.domain, o.profile, ""}) {
+  explicit DdsBackend(const DdsOptions& o) : client_(client_options(o)) {
     call_.timeout = millis(o.timeout_s);
     call_.warm_start = false;  // answers as --local gives them (no daemon-side seed)
   }
@@ -102,18 +104,47 @@ class DdsBackend final : public Backend {
 
 std::unique_ptr<Backend> make_dds_backend(const DdsOptions& options) { return std::make_unique<DdsBackend>(options); }
 
+client::ClientOptions client_options(const DdsOptions& options) {
+  client::ClientOptions o{options.domain, options.profile, ""};
+  o.spread = client::parse_spread(options.spread);
+  o.instance = options.instance;
+  return o;
+}
+
+std::string spread_error(const std::string& name) {
+  try {
+    client::parse_spread(name);
+    return "";
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+}
+
+std::string instance_error(const std::string& id) {
+  // The daemon's --instance-id rule (service/README.md, "Several daemons as one service").
+  return wire::valid_client_id(id) ? "" : "an instance id is 1.." + std::to_string(wire::max_id_length) +
+                                              " letters, digits, '.', '_' or '-'";
+}
+
 int run_status(const DdsOptions& options, bool json) {
-  client::Client c(client::ClientOptions{options.domain, options.profile, ""});
-  const auto all = c.status(millis(options.timeout_s));
+  client::Client c(client_options(options));
+  std::vector<client::ServiceStatus> all = c.status(millis(options.timeout_s));
+  if (!options.instance.empty())
+    all.erase(std::remove_if(all.begin(), all.end(),
+                             [&](const client::ServiceStatus& st) { return st.instance_id != options.instance; }),
+              all.end());
   if (all.empty()) {
-    std::cerr << "contimo: no contimod status on domain " << options.domain << " within " << options.timeout_s
-              << " s\n";
+    std::cerr << "contimo: no contimod status on domain " << options.domain
+              << (options.instance.empty() ? "" : " from instance '" + options.instance + "'") << " within "
+              << options.timeout_s << " s\n";
     return exit_status::unavailable;
   }
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.instance_id < b.instance_id; });
   if (json) {
+    // Always the same shape, one daemon or several, so a script reads `.instances[]` either way.
     nlohmann::json arr = nlohmann::json::array();
     for (const auto& s : all) arr.push_back(status_json(s));
-    std::cout << (arr.size() == 1 ? arr[0].dump() : arr.dump()) << std::endl;
+    std::cout << nlohmann::json{{"instances", arr}}.dump() << std::endl;
     return 0;
   }
   for (const auto& s : all) {
@@ -139,7 +170,7 @@ int run_status(const DdsOptions& options, bool json) {
 }
 
 int run_ping(const DdsOptions& options, bool json) {
-  client::Client c(client::ClientOptions{options.domain, options.profile, ""});
+  client::Client c(client_options(options));
   client::CallOptions call;
   call.timeout = millis(options.timeout_s);
   const auto t0 = std::chrono::steady_clock::now();

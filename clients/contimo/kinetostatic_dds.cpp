@@ -14,7 +14,7 @@ using client::Code;
 
 class DdsKinetostatic final : public KinetostaticBackend {
  public:
-  explicit DdsKinetostatic(const DdsOptions& o) : client_(client::ClientOptions{o.domain, o.profile, ""}) {
+  explicit DdsKinetostatic(const DdsOptions& o) : client_(client_options(o)) {
     call_.timeout = client::Millis(static_cast<int64_t>(o.timeout_s * 1000.0));
     call_.warm_start = false;  // answers as --local gives them (no daemon-side seed)
   }

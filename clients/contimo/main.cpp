@@ -111,6 +111,15 @@ int run(int argc, char** argv) {
   app.add_option("--domain", dds.domain, "DDS domain id of the daemon (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
       ->capture_default_str()->check(CLI::Range(0, 232))->envname(environment::domain_variable());
   app.add_option("--profile", dds.profile, "Fast DDS XML profile (default: the loopback profile)");
+  // Several daemons on one domain (service/README.md, "Several daemons as one service").
+  app.add_option("--spread", dds.spread,
+                 "Which daemon instance takes a call when several serve the domain: affinity (the same one for "
+                 "this client), round-robin, least-queued, or unaddressed (the one started with --unaddressed yes)")
+      ->capture_default_str()
+      ->check(CLI::Validator([](std::string& v) { return cli::spread_error(v); }, "POLICY"));
+  app.add_option("--instance", dds.instance,
+                 "Ask only the daemon with this --instance-id (--spread is then ignored); status prints only it")
+      ->check(CLI::Validator([](std::string& v) { return cli::instance_error(v); }, "ID"));
 #endif
 
   auto* fk = app.add_subcommand("fk", "Forward kinematics: actuation -> pose");
@@ -143,7 +152,9 @@ int run(int argc, char** argv) {
   cli::add_kinetostatic_options(*plan, kin, /*shapes=*/false);  // plan under a constant payload
 #endif
 #ifdef CONTIMO_WITH_DDS
-  auto* status = app.add_subcommand("status", "Print the daemon's status topic (workers, queue, counts, latency)");
+  auto* status = app.add_subcommand(
+      "status", "Print every daemon instance's status (workers, queue, counts, latency); --json: one object, "
+                "{\"instances\": [...]}");
   auto* ping = app.add_subcommand("ping", "Exit 0 when the daemon answers within --timeout (health check)");
   status->fallthrough();
   ping->fallthrough();

@@ -116,7 +116,9 @@ TEST_F(CycloneInterop, ReadsTheStatusTopic) {
   // The same sample as the Fast DDS CLI reads.
   const CommandOutput f = run_command(std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(d) + " status --json");
   ASSERT_EQ(f.status, 0);
-  EXPECT_EQ(parse(f).value("instance_id", ""), s.value("instance_id", ""));
+  const json fast = parse(f).at("instances");  // {"instances": [...]}, one daemon here
+  ASSERT_EQ(fast.size(), 1u) << f.out;
+  EXPECT_EQ(fast[0].value("instance_id", ""), s.value("instance_id", ""));
 }
 
 TEST(CycloneInteropNoDaemon, ExitStatusesForAMissingDaemonAndBadUsage) {
