@@ -184,11 +184,23 @@ contimo_target_options(test_service_multi_cli)
 gtest_discover_tests(test_service_multi_cli DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "service" TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 # The same across three network namespaces joined by a bridge (netns_multi.sh, simple discovery). Root only (exit
-# 77 elsewhere); about 15 s.
+# 77 elsewhere); about 9 s.
 add_test(NAME service.netns.ThreeHosts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_multi.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>)
 set_tests_properties(service.netns.ThreeHosts PROPERTIES LABELS netns TIMEOUT 120 RUN_SERIAL TRUE
                      SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+# The same with the Fast DDS Discovery Server (fast-discovery-server on h1, deploy/profiles/discovery-server.xml)
+# on a network without multicast (about 11 s).
+find_program(CONTIMO_FAST_DISCOVERY_SERVER fast-discovery-server)  # Debian: fastdds-tools (deploy/setup.sh)
+if(CONTIMO_FAST_DISCOVERY_SERVER)
+  add_test(NAME service.netns.ThreeHostsDiscoveryServer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_multi.sh $<TARGET_FILE:contimod> $<TARGET_FILE:contimo-load>
+                   --discovery-server ${CONTIMO_FAST_DISCOVERY_SERVER} ${CONTIMO_SOURCE_PROFILE_DIR})
+  set_tests_properties(service.netns.ThreeHostsDiscoveryServer PROPERTIES LABELS netns TIMEOUT 120 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+else()
+  message(STATUS "fast-discovery-server not found (Debian: fastdds-tools): no Discovery Server test")
+endif()
 add_test(NAME service.soak.OneMillionRequests
          COMMAND test_service_churn --gtest_also_run_disabled_tests --gtest_filter=Soak.DISABLED_OneMillionRequestsFromSixteenClients)
 set_tests_properties(service.soak.OneMillionRequests PROPERTIES LABELS soak TIMEOUT 900 RUN_SERIAL TRUE

@@ -8,18 +8,31 @@
 #            timeout: bounded below), misrouted 0; a run right after loses none and only the two left answer.
 #
 #   tests/service/netns_multi.sh CONTIMOD CONTIMO_LOAD
+#   tests/service/netns_multi.sh CONTIMOD CONTIMO_LOAD --discovery-server FAST_DISCOVERY_SERVER PROFILE_DIR
 #
-# Fast DDS simple discovery (multicast: a route for 224.0.0.0/4 on each host's eth0).
+# Fast DDS simple discovery (multicast: a route for 224.0.0.0/4 on each host's eth0; checked: each host sent
+# multicast datagrams), or with --discovery-server the Fast DDS Discovery Server on h1, started as the README says
+# with PROFILE_DIR/fast-discovery-server.xml, and every participant's profile made from
+# PROFILE_DIR/discovery-server.xml (the shipped files with 127.0.0.1 replaced by the host's and the server's
+# addresses), on a network without multicast: no multicast route on any host (checked: a multicast destination
+# is unreachable), eth0 without the MULTICAST flag, the switch's ports flooding no multicast.
 # Names carry the pid, so concurrent runs do not collide; everything is removed on exit, failure included.
 # Needs root (or CAP_NET_ADMIN + CAP_SYS_ADMIN) and iproute2; exit 77 (skipped) where namespaces cannot be made.
 set -u
 contimod=${1:?usage: netns_multi.sh CONTIMOD CONTIMO_LOAD}
 load=${2:?usage: netns_multi.sh CONTIMOD CONTIMO_LOAD}
+discovery_server= ds_profile=
+if [ "${3:-}" = --discovery-server ]; then
+  discovery_server=${4:?--discovery-server needs FAST_DISCOVERY_SERVER PROFILE_DIR}
+  ds_profile=${5:?--discovery-server needs FAST_DISCOVERY_SERVER PROFILE_DIR}/discovery-server.xml
+  ds_server_profile=$(dirname "$ds_profile")/fast-discovery-server.xml
+fi
 tag="cm$$"
 sw="$tag-sw"
 hosts=("$tag-h1" "$tag-h2" "$tag-h3")
 work=$(mktemp -d)
 pids=()
+daemon_pid=()  # by host number
 subnet=10.18.0
 
 cleanup() {
@@ -43,7 +56,13 @@ for i in 1 2 3; do
   ip -n "$h" addr add "$subnet.$i/24" dev eth0
   ip -n "$h" link set eth0 up
   ip -n "$h" link set lo up
-  ip -n "$h" route add 224.0.0.0/4 dev eth0
+  if [ -n "$discovery_server" ]; then
+    ip -n "$h" link set eth0 multicast off
+    bridge -n "$sw" link set dev "p$i" mcast_flood off || die "cannot turn multicast flooding off on p$i"
+    ip -n "$h" route get 239.255.0.1 >/dev/null 2>&1 && die "$h can still reach a multicast group"
+  else
+    ip -n "$h" route add 224.0.0.0/4 dev eth0
+  fi
 done
 
 # One profile per host: UDPv4 on its own address only; a 3 s lease (a killed daemon is dropped within it).
@@ -76,7 +95,28 @@ profile() {
 </dds>
 XML
 }
-for i in 1 2 3; do profile "$subnet.$i" >"$work/h$i.xml"; done
+# Discovery Server: the shipped profiles with this host's address and the server's (h1, port 11811).
+ds_profile_for() {
+  sed -e "s#<interfaceWhiteList><address>127.0.0.1</address>#<interfaceWhiteList><address>$1</address>#" \
+      -e "s#<address>127.0.0.1</address><port>11811</port>#<address>$subnet.1</address><port>11811</port>#" "$2"
+}
+if [ -n "$discovery_server" ]; then
+  for i in 1 2 3; do ds_profile_for "$subnet.$i" "$ds_profile" >"$work/h$i.xml"; done
+  ds_profile_for "$subnet.1" "$ds_server_profile" >"$work/server.xml"
+  for f in "$work/h2.xml" "$work/server.xml"; do
+    grep -q "<address>$subnet.1</address><port>11811</port>" "$f" || die "$f: no server locator to replace"
+    grep -q "<interfaceWhiteList><address>$subnet" "$f" || die "$f: no interfaceWhiteList address to replace"
+  done
+  ip netns exec "${hosts[0]}" "$discovery_server" -x "$work/server.xml" >"$work/server.log" 2>&1 &
+  pids+=($!)
+  for _ in $(seq 50); do  # bounded: 5 s for the server's UDP port
+    ip netns exec "${hosts[0]}" ss -Huln "sport = :11811" | grep -q . && break
+    sleep 0.1
+  done
+  ip netns exec "${hosts[0]}" ss -Huln "sport = :11811" | grep -q . || die "no discovery server: $(cat "$work/server.log")"
+else
+  for i in 1 2 3; do profile "$subnet.$i" >"$work/h$i.xml"; done
+fi
 
 # Daemon i on host i (index 0..2); only host1's takes unaddressed requests.
 start_daemon() {
@@ -84,7 +124,8 @@ start_daemon() {
   [ "$i" = 1 ] && unaddressed=yes
   ip netns exec "${hosts[$((i - 1))]}" "$contimod" --domain 7 --profile "$work/h$i.xml" --instance-id "host$i" \
     --workers 1 --unaddressed $unaddressed --stats-s 0 --log-level warn >>"$work/daemon$i.log" 2>&1 &
-  pids[$((i - 1))]=$!
+  daemon_pid[$i]=$!
+  pids+=($!)
 }
 for i in 1 2 3; do start_daemon $i; done
 
@@ -121,22 +162,38 @@ for i in 1 2 3; do
   [ $((5 * d)) -le "$total" ] || { echo "FAIL [spread]: host$i answered $n of $total"; fail=1; }
 done
 
+# Datagrams host i received so far (its eth0).
+rx() { ip netns exec "${hosts[$(($1 - 1))]}" cat /sys/class/net/eth0/statistics/rx_packets; }
+# Waits (bounded: 15 s) until host i has received 400 datagrams more than `base`: the load run has discovered the
+# instances and is sending (discovery alone is tens of datagrams; discovery takes ~0.5 s with simple discovery,
+# up to ~1.5 s through the server, so a fixed sleep would signal before some runs start).
+wait_for_load() {
+  local i=$1 base=$2
+  for _ in $(seq 300); do
+    [ $(($(rx "$i") - base)) -ge 400 ] && return 0
+    sleep 0.05
+  done
+  echo "FAIL: no load reached host$i within 15 s"; fail=1
+}
+
 echo "== drain: SIGTERM to host3 mid-run"
+base=$(rx 3)
 run_load "$work/drain.txt" 3 --requests 4000 --timeout-ms 3000 &
 lp=$!
-sleep 1
-kill -TERM "${pids[2]}"
-wait "${pids[2]}"; rc=$?
+wait_for_load 3 "$base"
+kill -TERM "${daemon_pid[3]}"
+wait "${daemon_pid[3]}"; rc=$?
 [ $rc -eq 0 ] || { echo "FAIL [drain]: host3 exit status $rc"; fail=1; }
 wait $lp
 check_clean drain "$work/drain.txt"
 
 echo "== kill: SIGKILL to host2 mid-run (host3 restarted first)"
 start_daemon 3
+base=$(rx 2)
 run_load "$work/kill.txt" 3 --requests 6000 --timeout-ms 1000 &
 lp=$!
-sleep 1
-kill -KILL "${pids[1]}"
+wait_for_load 2 "$base"
+kill -KILL "${daemon_pid[2]}"
 wait $lp
 lost=$(field lost "$work/kill.txt")
 [ "$(field misrouted "$work/kill.txt")" = 0 ] || { echo "FAIL [kill]: misrouted"; fail=1; }
@@ -147,5 +204,20 @@ run_load "$work/after.txt" 2 --requests 1500 --timeout-ms 3000
 check_clean after-kill "$work/after.txt"
 [ -z "$(answered 2 "$work/after.txt")" ] || { echo "FAIL [after-kill]: the killed host2 answered"; fail=1; }
 
+# IPv4 multicast datagrams host i sent (its namespace's IpExt OutMcastPkts in /proc/net/netstat).
+mcast_sent() {
+  ip netns exec "${hosts[$(($1 - 1))]}" awk '/^IpExt:/ { if (!n) { for (k = 1; k <= NF; ++k) col[$k] = k; n = 1 }
+    else print $col["OutMcastPkts"] }' /proc/net/netstat
+}
+if [ -z "$discovery_server" ]; then  # simple discovery did use multicast (so the variant without it means something)
+  for i in 1 2 3; do
+    [ "$(mcast_sent $i)" -gt 0 ] 2>/dev/null || { echo "FAIL [multicast]: host$i sent no multicast datagram"; fail=1; }
+  done
+fi
+echo "multicast datagrams sent: host1 $(mcast_sent 1), host2 $(mcast_sent 2), host3 $(mcast_sent 3)"
+
+if [ $fail -ne 0 ]; then  # what the daemons (and the discovery server) said
+  for f in "$work"/daemon*.log "$work"/server.log; do [ -s "$f" ] && { echo "-- $(basename "$f")"; tail -n 20 "$f"; }; done
+fi
 [ $fail -eq 0 ] && echo PASS
 exit $fail
