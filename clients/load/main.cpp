@@ -15,6 +15,7 @@
 #include "contimo/environment.hpp"
 #include "contimo/exit_status.hpp"
 #include "contimo/ipopt_process.hpp"
+#include "contimo/kinetostatic.hpp"
 #include "contimo/robot_registry.hpp"
 #include "contimo_client/client.hpp"
 #include "contimo_wire/wire.hpp"  // the operations (--mix) by their wire names
@@ -50,6 +51,7 @@ struct Op {
   contimo_msgs::Operation op;
   double weight;
   bool constrained = false;  // "constrained": ik with the constrained section, Ipopt every time (policy always)
+  bool kinetostatic = false;  // "kinetostatic": kinetostatic ik (the load-aware CDR model) under a 1 kg payload
 };
 
 struct Inputs {
@@ -96,8 +98,8 @@ std::vector<Op> parse_mix(const std::string& text) {
     const auto eq = item.find('=');
     const std::string name = item.substr(0, eq);
     const double w = eq == std::string::npos ? 1.0 : std::stod(item.substr(eq + 1));
-    if (name == "constrained") {
-      if (w > 0) ops.push_back({name, contimo_msgs::OP_IK, w, true});
+    if (name == "constrained" || name == "kinetostatic") {
+      if (w > 0) ops.push_back({name, contimo_msgs::OP_IK, w, name == "constrained", name == "kinetostatic"});
       continue;
     }
     auto op = wire::parse_operation(name);
@@ -178,7 +180,8 @@ int main(int argc, char** argv) {
   app.add_option("--rate", o.rate, "Requests per second per client (0: closed loop, as fast as replies come)")
       ->capture_default_str();
   app.add_option("--mix", o.mix, "Operation weights, e.g. ik=4,fk=1,ping=1; `constrained`: ik with Ipopt every time\n"
-                                  "(the constrained section, policy always)")->capture_default_str();
+                                  "(the constrained section, policy always); `kinetostatic`: kinetostatic ik of the\n"
+                                  "CDR under a 1 kg payload")->capture_default_str();
   app.add_option("--robot", o.robot, "Robot for ik/fk/describe")->capture_default_str();
   app.add_option("--timeout-ms", o.timeout_ms, "A request with no reply by then is lost")->capture_default_str();
   app.add_option("--warmup", o.warmup, "Requests per client before measuring")->capture_default_str();
@@ -298,6 +301,12 @@ int main(int argc, char** argv) {
         else if (g.solution.pose != want.solution.pose || g.distance != want.distance) ++p->differ;
       }
       return got;
+    }
+    if (op.kinetostatic) {  // solver-bound: a shooting solve of some 0.2-0.5 ms where plain ik takes ~30 us
+      KinetostaticIkRequest r;
+      r.target = inputs.targets[k];
+      r.load.force = Vec3(0, 0, -9.81);
+      return c.kinetostatic_ik(o.robot, r, call);
     }
     switch (op.op) {
       case contimo_msgs::OP_IK: {

@@ -98,8 +98,9 @@ if(TARGET contimo)
   target_link_libraries(test_service_e2e_kinetostatic PRIVATE contimo::client nlohmann_json::nlohmann_json
                                                               GTest::gtest_main)
   target_compile_definitions(test_service_e2e_kinetostatic PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
-                                                                   CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
-  add_dependencies(test_service_e2e_kinetostatic contimod contimo)
+                                                                   CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>"
+                                                                   LOAD_PATH="$<TARGET_FILE:contimo-load>")
+  add_dependencies(test_service_e2e_kinetostatic contimod contimo contimo-load)
   contimo_target_options(test_service_e2e_kinetostatic)
   gtest_discover_tests(test_service_e2e_kinetostatic DISCOVERY_TIMEOUT 30
                        PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE
@@ -164,25 +165,17 @@ contimo_target_options(test_service_churn)
 gtest_discover_tests(test_service_churn DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS service TIMEOUT 90 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 # Three daemons as one service on one feature domain (README.md, "Several daemons as one service"): answered once,
-# spread, a SIGKILLed and a SIGTERMed instance (RUN_SERIAL: three daemons and a timed failover window; ~15 s).
-add_executable(test_service_multi test_multi.cpp ${CONTIMO_DDS_TEST_SOURCES})
-target_link_libraries(test_service_multi PRIVATE contimo::client GTest::gtest_main)
+# spread, a SIGKILLed and a SIGTERMed instance (RUN_SERIAL: three daemons and a timed failover window; ~15 s);
+# and the contimo CLI against two (test_multi_cli.cpp: status of every instance, --instance, --spread; ~6 s).
+add_executable(test_service_multi test_multi.cpp test_multi_cli.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_multi PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(test_service_multi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_service_multi PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>")
-add_dependencies(test_service_multi contimod)
+target_compile_definitions(test_service_multi PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                                                      CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
+add_dependencies(test_service_multi contimod contimo)
 contimo_target_options(test_service_multi)
 gtest_discover_tests(test_service_multi DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "service" TIMEOUT 60 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
-# The contimo CLI against two daemons: status of every instance, --instance, --spread (~6 s).
-add_executable(test_service_multi_cli test_multi_cli.cpp ${CONTIMO_DDS_TEST_SOURCES})
-target_link_libraries(test_service_multi_cli PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
-target_include_directories(test_service_multi_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_service_multi_cli PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
-                                                          CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
-add_dependencies(test_service_multi_cli contimod contimo)
-contimo_target_options(test_service_multi_cli)
-gtest_discover_tests(test_service_multi_cli DISCOVERY_TIMEOUT 30
-                     PROPERTIES LABELS "service" TIMEOUT 60 ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 # The same across three network namespaces joined by a bridge (netns_multi.sh, simple discovery). Root only (exit
 # 77 elsewhere); about 9 s.
 add_test(NAME service.netns.ThreeHosts

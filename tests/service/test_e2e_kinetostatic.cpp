@@ -108,4 +108,25 @@ TEST(KinetostaticE2E, TheCliOverTheDaemonPrintsWhatLocalPrints) {
   EXPECT_EQ(contimo_cli(remote + "ik --robot nope --position 0,0,-0.2 --model kinetostatic").status, 3);
 }
 
+// contimo-load's `kinetostatic` mix (the solver-bound calls of tests/bench/multi_instance.sh): kinetostatic ik
+// under a payload, answered on the CDR; refused on the planar robot, which plain ik would have answered.
+TEST(KinetostaticE2E, TheLoadToolsKinetostaticMixSendsKinetostaticIk) {
+  const int domain = test_domain();
+  Daemon daemon(domain);
+  ASSERT_TRUE(daemon.answers());
+  auto run = [&](const std::string& robot) {
+    const CommandOutput out = test_support::run_command(
+        std::string(LOAD_PATH) + " --domain " + std::to_string(domain) + " --robot " + robot +
+        " --clients 1 --mix kinetostatic=1 --warmup 2 --requests 20 --duration 30 --json 2>/dev/null");
+    EXPECT_EQ(out.status, 0) << out.out;
+    const nlohmann::json j = nlohmann::json::parse(out.out);
+    EXPECT_EQ(j.value("lost", -1), 0) << out.out;
+    return j.at("operations").at("kinetostatic").at("statuses");
+  };
+  const nlohmann::json cdr = run("cdr");
+  EXPECT_GT(cdr.value("ok", 0), 10) << cdr.dump();  // some random poses may be out of reach under the payload
+  const nlohmann::json planar = run("planar");
+  EXPECT_EQ(planar.value("invalid_request", 0), 20) << planar.dump();
+}
+
 }  // namespace
