@@ -31,9 +31,12 @@ if(TARGET contimo_client)
   install(DIRECTORY idl/include/ idl/wire/include/ clients/lib/include/ DESTINATION include COMPONENT dev)
   set(contimo_gen_dir ${CMAKE_BINARY_DIR}/idl/generated)  # idl/CMakeLists.txt generates there
   install(FILES ${contimo_gen_dir}/contimo.h ${contimo_gen_dir}/contimoPubSubTypes.h
+                ${contimo_gen_dir}/contimo_ros2.h ${contimo_gen_dir}/contimo_ros2PubSubTypes.h
           DESTINATION include/contimo_idl/generated COMPONENT dev)
   # The wire contract, for applications that generate their own types (another DDS vendor: clients/cyclone/).
-  install(FILES idl/contimo.idl DESTINATION share/contimo/idl COMPONENT dev)
+  install(FILES idl/contimo.idl idl/ros2/contimo_ros2.idl DESTINATION share/contimo/idl COMPONENT dev)
+  # The ROS 2 interface package of contimod --ros2 (idl/ros2/README.md): .msg, .srv, package.xml, CMakeLists.txt.
+  install(DIRECTORY idl/ros2/contimo DESTINATION share/contimo/ros2 COMPONENT dev)
 endif()
 
 set(contimo_cmake_dir lib/cmake/contimo)

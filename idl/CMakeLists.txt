@@ -7,18 +7,21 @@
 # No -typeobject: nothing needs type objects since the content filters went, and announcing them made Fast DDS
 # 2.9.1 peers without contimo's types crash on discovery (and Cyclone DDS reject every endpoint); service/FAST-DDS-NOTES.md.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
-set(CONTIMO_IDL ${CMAKE_CURRENT_SOURCE_DIR}/contimo.idl)
 set(CONTIMO_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(CONTIMO_GEN_SOURCES
-  ${CONTIMO_GEN_DIR}/contimo.cxx
-  ${CONTIMO_GEN_DIR}/contimoPubSubTypes.cxx)
-add_custom_command(
-  OUTPUT ${CONTIMO_GEN_SOURCES} ${CONTIMO_GEN_DIR}/contimo.h ${CONTIMO_GEN_DIR}/contimoPubSubTypes.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CONTIMO_GEN_DIR}
-  COMMAND ${FASTDDSGEN} -replace -cs -d ${CONTIMO_GEN_DIR} ${CONTIMO_IDL}
-  DEPENDS ${CONTIMO_IDL}
-  COMMENT "fastddsgen contimo.idl"
-  VERBATIM)
+set(CONTIMO_GEN_SOURCES)
+# contimo.idl: the wire contract; ros2/contimo_ros2.idl: the types of contimod's ROS 2 naming mode (ros2/README.md).
+foreach(idl contimo.idl ros2/contimo_ros2.idl)
+  get_filename_component(stem ${idl} NAME_WE)
+  set(gen ${CONTIMO_GEN_DIR}/${stem}.cxx ${CONTIMO_GEN_DIR}/${stem}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${gen} ${CONTIMO_GEN_DIR}/${stem}.h ${CONTIMO_GEN_DIR}/${stem}PubSubTypes.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CONTIMO_GEN_DIR}
+    COMMAND ${FASTDDSGEN} -replace -cs -d ${CONTIMO_GEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${idl}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${idl}
+    COMMENT "fastddsgen ${idl}"
+    VERBATIM)
+  list(APPEND CONTIMO_GEN_SOURCES ${gen})
+endforeach()
 
 add_library(contimo_idl STATIC ${CONTIMO_GEN_SOURCES} guarded_types.cpp cdr_prescan.cpp)
 add_library(contimo::idl ALIAS contimo_idl)
@@ -34,7 +37,7 @@ if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGE
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
                         wire/participant.cpp wire/plan_wire.cpp wire/kinetostatic_wire.cpp wire/enum_mirrors.cpp
-                        wire/calibration_wire.cpp)
+                        wire/calibration_wire.cpp wire/ros2_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/wire/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps

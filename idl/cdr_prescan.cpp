@@ -320,6 +320,16 @@ void service_status(Walker& w) {
   w.primitive(kULongLong);           // jobs_orphaned
 }
 
+// --- idl/ros2/contimo_ros2.idl (the one type contimod reads in its ROS 2 naming mode) ----------------------------
+
+void ros2_ik_request_fields(Walker& w) {
+  w.string();                        // robot
+  w.primitive(kDouble, 3);           // target[3]
+  w.primitive_sequence(kDouble);     // seed
+  w.primitive(kBoolean);             // warm_start
+  w.primitive(kULongLong);           // deadline_ns
+}
+
 // The encapsulation as Fast CDR's read_encapsulation() accepts it in DDS_CDR mode: a zero byte, a kind whose only
 // bits are little-endian (0x01) and parameter list (0x02; ignored for these final types), two option bytes.
 std::optional<std::size_t> scan(const std::uint8_t* data, std::size_t length, Schema schema) {
@@ -345,6 +355,10 @@ std::optional<std::size_t> reply(const std::uint8_t* data, std::size_t length) {
 }
 std::optional<std::size_t> status(const std::uint8_t* data, std::size_t length) {
   return scan(data, length, service_status);
+}
+
+std::optional<std::size_t> ros2_ik_request(const std::uint8_t* data, std::size_t length) {
+  return scan(data, length, ros2_ik_request_fields);
 }
 
 }  // namespace contimo::idl::prescan

@@ -1,6 +1,7 @@
 #include "contimo_idl/guarded_types.hpp"
 
 #include "contimoPubSubTypes.h"
+#include "contimo_ros2PubSubTypes.h"
 #include "contimo_idl/cdr_prescan.hpp"
 
 namespace contimo::idl {
@@ -55,6 +56,11 @@ eprosima::fastdds::dds::TypeSupport reply_type() {
 }
 eprosima::fastdds::dds::TypeSupport status_type() {
   return eprosima::fastdds::dds::TypeSupport(new Guarded<contimo_msgs::ServiceStatusPubSubType>(max_status_bytes, prescan::status));
+}
+
+eprosima::fastdds::dds::TypeSupport ros2_ik_request_type() {
+  return eprosima::fastdds::dds::TypeSupport(
+      new Guarded<contimo::srv::dds_::Ik_Request_PubSubType>(max_ros2_request_bytes, prescan::ros2_ik_request));
 }
 
 }  // namespace contimo::idl

@@ -15,7 +15,7 @@ target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_p
 contimo_target_options(contimo_service_core)
 
 # contimod: the daemon.
-add_library(contimo_daemon STATIC daemon/dds_service.cpp daemon/reply_router.cpp daemon/announcer.cpp
+add_library(contimo_daemon STATIC daemon/dds_service.cpp daemon/reply_router.cpp daemon/announcer.cpp daemon/ros2_bridge.cpp
                            daemon/json_log.cpp daemon/sd_notify.cpp
                            daemon/dds_log.cpp)
 target_include_directories(contimo_daemon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemon)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "json_out.h"
+#include "ros2_session.h"
 #include "session.h"
 
 #ifndef CONTIMO_VERSION
@@ -35,6 +36,9 @@ static const char* const usage_text =
     "  --robot NAME                robot name (cdr, planar, or one of the daemon's robot files)\n"
     "  --domain N                  DDS domain 0..232 (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID, else 0)\n"
     "  --timeout SECONDS           wait this long for the daemon and each answer (default 5)\n"
+    "  --ros2                      ik and status only, under ROS 2's DDS names and types, as a ROS 2 node on\n"
+    "                              rmw_fastrtps would call a daemon started with --ros2 (service /contimo/ik,\n"
+    "                              topic /contimo/status); the ik reply is matched to its request by sample identity\n"
     "  --version, --help\n"
     "\n"
     "Cyclone DDS reads its configuration from $CYCLONEDDS_URI; when that is unset, the loopback-only\n"
@@ -233,11 +237,49 @@ static void print_status(const contimo_msgs_ServiceStatus* s) {
   puts("}}");
 }
 
+/* A status sample of either naming mode as the service's own type, for print_status. */
+typedef const contimo_msgs_ServiceStatus* (*status_view)(const void* sample, contimo_msgs_ServiceStatus* scratch);
+
+static const contimo_msgs_ServiceStatus* own_status(const void* sample, contimo_msgs_ServiceStatus* scratch) {
+  (void)scratch;
+  return sample;
+}
+
+/* contimo::msg::dds_::ServiceStatus_ carries a subset of the fields (ServiceStatus.msg); scratch->counts is
+ * allocated here and freed by the caller. */
+static const contimo_msgs_ServiceStatus* ros2_status(const void* sample, contimo_msgs_ServiceStatus* scratch) {
+  const contimo_msg_dds__ServiceStatus_* r = sample;
+  memset(scratch, 0, sizeof *scratch);
+  scratch->instance_id = r->instance_id;
+  scratch->version = r->version;
+  scratch->uptime_s = r->uptime_s;
+  scratch->robots._length = r->robots._length;
+  scratch->robots._buffer = r->robots._buffer;
+  scratch->workers = r->workers;
+  scratch->queue_capacity = r->queue_capacity;
+  scratch->queue_depth = r->queue_depth;
+  scratch->in_flight = r->in_flight;
+  scratch->received = r->received;
+  scratch->clients = r->clients;
+  scratch->malformed = r->malformed;
+  scratch->shutting_down = r->shutting_down;
+  scratch->counts._buffer = calloc(r->counts._length ? r->counts._length : 1, sizeof *scratch->counts._buffer);
+  if (scratch->counts._buffer) {
+    scratch->counts._length = r->counts._length;
+    for (uint32_t i = 0; i < r->counts._length; ++i) {
+      scratch->counts._buffer[i].op = r->counts._buffer[i].op;
+      scratch->counts._buffer[i].status = r->counts._buffer[i].status;
+      scratch->counts._buffer[i].count = r->counts._buffer[i].count;
+    }
+  }
+  return scratch;
+}
+
 /* Every daemon's last status sample (transient-local: they arrive on matching). Waits for the first until
  * `deadline`, then 200 ms for others. */
-static int run_status(cc_session* s, dds_time_t deadline) {
-  const dds_entity_t ws = dds_create_waitset(s->participant);
-  const dds_entity_t cond = dds_create_readcondition(s->status_reader, DDS_ANY_STATE);
+static int run_status(dds_entity_t participant, dds_entity_t reader, status_view view, dds_time_t deadline) {
+  const dds_entity_t ws = dds_create_waitset(participant);
+  const dds_entity_t cond = dds_create_readcondition(reader, DDS_ANY_STATE);
   dds_waitset_attach(ws, cond, 0);
   int printed = 0;
   /* One object per daemon: a daemon publishes every second, so its next sample may come within the 200 ms. */
@@ -245,18 +287,23 @@ static int run_status(cc_session* s, dds_time_t deadline) {
   for (;;) {
     void* loan[16] = {NULL};
     dds_sample_info_t info[16];
-    const dds_return_t n = dds_take(s->status_reader, loan, info, 16, 16);
+    const dds_return_t n = dds_take(reader, loan, info, 16, 16);
     for (dds_return_t i = 0; i < n; ++i) {
       if (!info[i].valid_data) continue;
-      const char* id = ((const contimo_msgs_ServiceStatus*)loan[i])->instance_id;
+      contimo_msgs_ServiceStatus scratch;
+      const contimo_msgs_ServiceStatus* st = view(loan[i], &scratch);
+      const char* id = st->instance_id;
       int again = 0;
       for (int k = 0; k < printed && k < 64; ++k) again |= strncmp(seen[k], id ? id : "", 128) == 0;
+      if (!again) {
+        if (printed < 64) snprintf(seen[printed], sizeof seen[printed], "%s", id ? id : "");
+        print_status(st);
+      }
+      if (st == &scratch) free(scratch.counts._buffer);
       if (again) continue;
-      if (printed < 64) snprintf(seen[printed], sizeof seen[printed], "%s", id ? id : "");
-      print_status(loan[i]);
       if (printed++ == 0) deadline = dds_time() + DDS_MSECS(200);
     }
-    if (n > 0) dds_return_loan(s->status_reader, loan, n);
+    if (n > 0) dds_return_loan(reader, loan, n);
     if (dds_time() >= deadline) break;
     dds_waitset_wait_until(ws, NULL, 0, deadline);
   }
@@ -287,19 +334,69 @@ static uint32_t domain_from_environment(void) {
   return d && *d ? (uint32_t)strtoul(d, NULL, 10) : 0u;
 }
 
+/* --ros2: ik through the ROS 2 service, or the ROS 2 status topic. The ik reply is printed as the service's own
+ * (print_solution); how it was correlated goes to stderr. */
+static int run_ros2(const char* command, const char* robot, const double target[3], dds_time_t deadline,
+                    uint32_t domain, double timeout_s) {
+  cc_ros2 s;
+  if (cc_ros2_open(&s, domain) != 0) return EXIT_UNAVAILABLE;
+  int rc;
+  if (strcmp(command, "status") == 0) {
+    rc = run_status(s.participant, s.status_reader, ros2_status, deadline);
+  } else {
+    contimo_srv_dds__Ik_Request_ request;
+    memset(&request, 0, sizeof request);
+    request.robot = (char*)robot;
+    memcpy(request.target, target, sizeof request.target);
+    contimo_srv_dds__Ik_Response_ r;
+    int sends = 0, foreign = 0;
+    int64_t answered = 0;
+    if (cc_ros2_ik(&s, &request, deadline, &r, &sends, &answered, &foreign) != 0) {
+      fprintf(stderr, "contimo-cyclone: no ROS 2 ik reply on domain %u within %g s\n", (unsigned)domain, timeout_s);
+      rc = EXIT_UNAVAILABLE;
+    } else {
+      contimo_msgs_Reply reply;
+      memset(&reply, 0, sizeof reply);
+      reply.status = r.status;
+      reply.message = r.message;
+      reply.robot_type = r.robot_type;
+      memcpy(reply.pose, r.pose, sizeof reply.pose);
+      memcpy(reply.actuation, r.actuation, sizeof reply.actuation);
+      memcpy(reply.bending_angle, r.bending_angle, sizeof reply.bending_angle);
+      memcpy(reply.bending_plane, r.bending_plane, sizeof reply.bending_plane);
+      memcpy(reply.curvature, r.curvature, sizeof reply.curvature);
+      memcpy(reply.passive_angles, r.passive_angles, sizeof reply.passive_angles);
+      memcpy(reply.jacobian, r.jacobian, sizeof reply.jacobian);
+      reply.iterations = r.iterations;
+      reply.residual = r.residual;
+      reply.solve_time_us = r.solve_time_us;
+      print_solution(robot, command, &reply);
+      fprintf(stderr, "contimo-cyclone: reply related to request %lld of %d sent; %d replies to other callers skipped\n",
+              (long long)answered, sends, foreign);
+      rc = exit_status_of(r.status);
+      dds_sample_free(&r, &contimo_srv_dds__Ik_Response__desc, DDS_FREE_CONTENTS);
+    }
+  }
+  fflush(stdout);
+  cc_ros2_close(&s);
+  return rc;
+}
+
 int main(int argc, char** argv) {
-  enum { O_ROBOT = 1, O_DOMAIN, O_TIMEOUT, O_POSITION, O_POSE, O_ACTUATION, O_SPEC, O_VERSION, O_HELP };
+  enum { O_ROBOT = 1, O_DOMAIN, O_TIMEOUT, O_POSITION, O_POSE, O_ACTUATION, O_SPEC, O_ROS2, O_VERSION, O_HELP };
   static const struct option options[] = {
       {"robot", required_argument, NULL, O_ROBOT},       {"domain", required_argument, NULL, O_DOMAIN},
       {"timeout", required_argument, NULL, O_TIMEOUT},   {"position", required_argument, NULL, O_POSITION},
       {"pose", required_argument, NULL, O_POSE},         {"actuation", required_argument, NULL, O_ACTUATION},
-      {"spec", required_argument, NULL, O_SPEC},         {"version", no_argument, NULL, O_VERSION},
+      {"spec", required_argument, NULL, O_SPEC},         {"ros2", no_argument, NULL, O_ROS2},
+      {"version", no_argument, NULL, O_VERSION},
       {"help", no_argument, NULL, O_HELP},               {NULL, 0, NULL, 0}};
   const char* robot = "";
   const char* triple_text = NULL;
   const char* spec_path = NULL;
   uint32_t domain = domain_from_environment();
   double timeout_s = 5.0;
+  int ros2 = 0;
   opterr = 0;
   for (int c; (c = getopt_long(argc, argv, "", options, NULL)) != -1;) {
     char* end;
@@ -318,6 +415,7 @@ int main(int argc, char** argv) {
       case O_POSE:
       case O_ACTUATION: triple_text = optarg; break;
       case O_SPEC: spec_path = optarg; break;
+      case O_ROS2: ros2 = 1; break;
       case O_VERSION: puts("contimo-cyclone " CONTIMO_VERSION); return EXIT_OK;
       case O_HELP: fputs(usage_text, stdout); return EXIT_OK;
       default: return usage_error("unknown option or missing value");
@@ -325,8 +423,10 @@ int main(int argc, char** argv) {
   }
   if (optind + 1 != argc) return usage_error("give one command: ping, ik, fk, plan or status");
   const char* command = argv[optind];
+  if (ros2 && strcmp(command, "ik") != 0 && strcmp(command, "status") != 0)
+    return usage_error("--ros2 serves ik and status only");
   contimo_msgs_Request request;
-  double triple[3];
+  double triple[3] = {0, 0, 0};
   char* spec = NULL;
   if (strcmp(command, "ik") == 0 || strcmp(command, "fk") == 0) {
     if (!*robot) return usage_error("--robot is required");
@@ -356,6 +456,7 @@ int main(int argc, char** argv) {
     setenv("CYCLONEDDS_URI", uri, 1);
   }
   const dds_time_t deadline = dds_time() + (dds_duration_t)(timeout_s * 1e9);
+  if (ros2) return run_ros2(command, robot, triple, deadline, domain, timeout_s);
   cc_session s;
   if (cc_open(&s, domain) != 0) {
     free(spec);
@@ -363,7 +464,7 @@ int main(int argc, char** argv) {
   }
   int rc;
   if (strcmp(command, "status") == 0) {
-    rc = run_status(&s, deadline);
+    rc = run_status(s.participant, s.status_reader, own_status, deadline);
   } else if (cc_wait_for_service(&s, deadline) != 0) {
     fprintf(stderr, "contimo-cyclone: no daemon answered on domain %u within %g s\n", (unsigned)domain, timeout_s);
     rc = EXIT_UNAVAILABLE;

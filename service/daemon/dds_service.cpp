@@ -20,6 +20,7 @@
 #include "contimo_wire/qos.hpp"
 #include "announcer.hpp"
 #include "reply_router.hpp"
+#include "ros2_bridge.hpp"
 
 namespace contimo::service {
 namespace {
@@ -102,6 +103,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
   DiscoveryListener discovery;
   std::unique_ptr<ReplyRouter> router;
   std::unique_ptr<Announcer> announcer;
+  std::unique_ptr<Ros2Bridge> ros2;  // --ros2 only
   fdds::DataWriter* status_writer = nullptr;
   std::unique_ptr<Engine> engine;
   std::string profile;
@@ -135,6 +137,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     discovery.engine.store(engine.get());
     status_writer =
         check_created(publisher->create_datawriter(status_topic, wire::status_writer_qos()), "status writer");
+    if (config.ros2) ros2 = std::make_unique<Ros2Bridge>(*participant, *publisher, *subscriber, *engine);
   }
 
   void start() {
@@ -142,6 +145,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     // The reader comes last: requests arrive only once the workers and the reply writer exist.
     request_reader = check_created(subscriber->create_datareader(request_topic, wire::request_reader_qos(), this),
                                    "request reader");
+    if (ros2) ros2->start();
     status_thread = std::thread([this] { status_loop(); });
   }
 
@@ -168,6 +172,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
         subscriber->delete_datareader(request_reader);
       }
       if (status_writer) publisher->delete_datawriter(status_writer);
+      if (ros2) ros2->stop(config.ack_budget);
       discovery.router.store(nullptr);
       if (router) router->stop();
       discovery.announcer.store(nullptr);
@@ -184,6 +189,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
 
   // ReplySink: called from the intake (listener) and worker threads concurrently, on the client's own writer.
   void send(const Route& route, contimo_msgs::Reply& reply) override {
+    if (ros2 && ros2->answer(route, reply)) return;  // a ROS 2 request: its own reply topic
     eprosima::fastrtps::rtps::WriteParams params;
     params.related_sample_identity(route);
     if (!router->write(reply.client_id(), route.writer_guid().guidPrefix, reply, params))
@@ -280,6 +286,7 @@ struct DdsService::Impl final : public ReplySink, public fdds::DataReaderListene
     contimo_msgs::ServiceStatus st = snapshot();
     if (shutting_down) st.shutting_down(true);
     if (!status_writer->write(&st)) spdlog::error("cannot publish the status sample");
+    if (ros2) ros2->publish_status(st);
     return st;
   }
 

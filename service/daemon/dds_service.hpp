@@ -24,6 +24,7 @@ struct DaemonConfig {
   std::size_t routes_per_participant = 4;  //!< reply routes of one DDS participant (a Client has one)
   bool require_security = false;   //!< refuse to start without the DDS Security plugins (secure profiles imply it)
   std::chrono::milliseconds ack_budget{500};  //!< at shutdown: waiting for clients to acknowledge their replies
+  bool ros2 = false;  //!< also serve the status and ik under ROS 2's names and types (ros2_bridge.hpp)
 };
 
 //! Owns every DDS entity; created in dependency order, deleted in reverse. Throws std::runtime_error

@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--require-security", c.require_security,
                "Refuse to start unless the participant has the DDS Security plugins (implied by a secure profile)");
+  app.add_flag("--ros2", c.ros2,
+               "Also publish the status as ROS 2 topic /contimo/status (DDS: rt/contimo/status) and serve ik as "
+               "ROS 2 service /contimo/ik (rq/contimo/ikRequest, rr/contimo/ikReply), types of the shipped "
+               "contimo/msg and contimo/srv interfaces, replies correlated as rmw_fastrtps does");
   app.add_option("--instance-id", c.instance_id, "Name on the status topic (default: host-pid)");
   app.add_option("--stats-s", stats_s, "Log a stats line every N seconds (0: never)")->capture_default_str();
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical, off")
@@ -129,11 +133,12 @@ int main(int argc, char** argv) {
   std::string robots;
   for (const auto& r : service->engine().robots()) robots += (robots.empty() ? "" : ",") + r;
   spdlog::info("started: instance={} version={} domain={} profile={} robots=[{}] workers={} queue={} "
-               "deadline={}ms warm_cache={} ipopt_workers={}{} max_jobs={}",
+               "deadline={}ms warm_cache={} ipopt_workers={}{} max_jobs={}{}",
                service->instance_id(), CONTIMO_VERSION, c.domain, service->profile(),
                robots, service->engine().workers(), c.engine.queue_capacity, deadline_ms,
                c.engine.warm_cache_capacity, service->engine().ipopt_workers(),
-               c.engine.allow_fault_injection ? " (FAULT INJECTION ON)" : "", c.engine.jobs.max_running);
+               c.engine.allow_fault_injection ? " (FAULT INJECTION ON)" : "", c.engine.jobs.max_running,
+               c.ros2 ? " ros2=on" : "");
   std::cout << "contimod ready" << std::endl;  // one line for scripts that wait for start-up
   contimo::service::notify_service_manager("READY=1");  // the same moment for systemd (Type=notify)
 

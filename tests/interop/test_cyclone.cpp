@@ -1,69 +1,18 @@
 // Vendor interop: contimo-cyclone, a C client on Eclipse Cyclone DDS with types idlc generated from the shipped
 // IDL, calls a real contimod over UDP on loopback. Its answers must equal `contimo --local --json` (the same
 // solver in the CLI's process) field by field, and it must read the daemon's status topic.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <string>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
-#include "support/daemon.hpp"
+#include "interop_support.hpp"
 
 namespace {
 
-using nlohmann::json;
+using namespace contimo::test_support::interop;
 using contimo::test_support::CommandOutput;
 using contimo::test_support::Daemon;
 using contimo::test_support::run_command;
-
-std::string cyclone(int domain, const std::string& args) {
-  return std::string(CYCLONE_CLIENT_PATH) + " --domain " + std::to_string(domain) + " --timeout 10 " + args;
-}
-std::string local(const std::string& args) { return std::string(CONTIMO_CLI_PATH) + " --local --json " + args; }
-
-json parse(const CommandOutput& o) {
-  json j = json::parse(o.out, nullptr, /*allow_exceptions=*/false);
-  EXPECT_FALSE(j.is_discarded()) << "not JSON: " << o.out;
-  return j;
-}
-
-// Every member the Cyclone client printed equals the local answer's member of that name (numbers as doubles,
-// exactly: both sides print enough digits to read back the same double). The solve time is measured, not answered.
-void expect_same(const json& cyclone_answer, const json& local_answer, const std::string& where = "") {
-  if (cyclone_answer.is_number()) {  // 0 printed by C is an integer where nlohmann prints 0.0: compare values
-    ASSERT_TRUE(local_answer.is_number()) << where;
-    EXPECT_EQ(cyclone_answer.get<double>(), local_answer.get<double>()) << where;
-    return;
-  }
-  ASSERT_EQ(cyclone_answer.type(), local_answer.type()) << where;
-  if (cyclone_answer.is_object()) {
-    for (const auto& [key, value] : cyclone_answer.items()) {
-      if (key == "solve_time_us") continue;
-      ASSERT_TRUE(local_answer.contains(key)) << where << "/" << key;
-      expect_same(value, local_answer.at(key), where + "/" + key);
-    }
-  } else if (cyclone_answer.is_array()) {
-    ASSERT_EQ(cyclone_answer.size(), local_answer.size()) << where;
-    for (std::size_t i = 0; i < cyclone_answer.size(); ++i)
-      expect_same(cyclone_answer[i], local_answer[i], where + "/" + std::to_string(i));
-  } else {
-    EXPECT_EQ(cyclone_answer, local_answer) << where;
-  }
-}
-
-// Runs one command both ways; both exit with `status`, and the answers are the same.
-void expect_equal_to_local(int domain, const std::string& args, int status) {
-  SCOPED_TRACE(args);
-  const CommandOutput c = run_command(cyclone(domain, args));
-  const CommandOutput l = run_command(local(args));
-  EXPECT_EQ(c.status, status) << c.out;
-  EXPECT_EQ(l.status, status) << l.out;
-  const json cj = parse(c);
-  EXPECT_FALSE(cj.empty());
-  expect_same(cj, parse(l));
-}
 
 class CycloneInterop : public ::testing::Test {
  protected:

@@ -28,5 +28,7 @@ namespace contimo::idl::prescan {
 std::optional<std::size_t> request(const std::uint8_t* data, std::size_t length);
 std::optional<std::size_t> reply(const std::uint8_t* data, std::size_t length);
 std::optional<std::size_t> status(const std::uint8_t* data, std::size_t length);
+//! contimo::srv::dds_::Ik_Request_ (idl/ros2/contimo_ros2.idl), contimod --ros2.
+std::optional<std::size_t> ros2_ik_request(const std::uint8_t* data, std::size_t length);
 
 }  // namespace contimo::idl::prescan

@@ -36,4 +36,8 @@ eprosima::fastdds::dds::TypeSupport request_type();
 eprosima::fastdds::dds::TypeSupport reply_type();
 eprosima::fastdds::dds::TypeSupport status_type();
 
+//! contimod --ros2 reads one more type: contimo::srv::dds_::Ik_Request_ (a robot name and six numbers).
+inline constexpr std::uint32_t max_ros2_request_bytes = 4 * 1024;
+eprosima::fastdds::dds::TypeSupport ros2_ik_request_type();
+
 }  // namespace contimo::idl
