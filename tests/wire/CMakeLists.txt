@@ -26,3 +26,11 @@ add_test(NAME wire.ClientHeaderNamesNoIdlType
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/client_header_only.cpp
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_client_header.cmake)
 set_tests_properties(wire.ClientHeaderNamesNoIdlType PROPERTIES LABELS wire TIMEOUT 60)
+
+# contimod --ros2: the .msg/.srv files against idl/ros2/contimo_ros2.idl, the ROS 2 type names, the Ik_Request_
+# guard and the ROS 2 <-> service type mapping. No DDS traffic; well under a second.
+add_executable(test_ros2_interfaces test_ros2_interfaces.cpp)
+target_link_libraries(test_ros2_interfaces PRIVATE contimo::wire GTest::gtest_main)
+target_compile_definitions(test_ros2_interfaces PRIVATE CONTIMO_ROS2_IDL_DIR="${CMAKE_SOURCE_DIR}/idl/ros2")
+contimo_target_options(test_ros2_interfaces)
+gtest_discover_tests(test_ros2_interfaces DISCOVERY_TIMEOUT 30 PROPERTIES LABELS wire TIMEOUT 30)
