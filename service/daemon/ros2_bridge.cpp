@@ -37,15 +37,18 @@ Ros2Bridge::Ros2Bridge(fdds::DomainParticipant& participant, fdds::Publisher& pu
                              fdds::TypeSupport(new contimo::msg::dds_::ServiceStatus_PubSubType()));
   // One reply writer for every ROS 2 caller: the deep history of a request writer (wire/qos.cpp), not the
   // 64 replies of one client's own writer.
-  reply_writer_ = check_created(publisher_.create_datawriter(reply_topic_, wire::request_writer_qos()), ros2::ik_reply_topic);
-  status_writer_ = check_created(publisher_.create_datawriter(status_topic_, wire::status_writer_qos()), ros2::status_topic);
+  // Under DDS Security these fail unless the daemon's permissions grant the ROS 2 topics (idl/ros2/README.md).
+  reply_writer_ = check_created(publisher_.create_datawriter(reply_topic_, wire::request_writer_qos()),
+                                "writer on rr/contimo/ikReply (--ros2; under DDS Security the permissions must grant it)");
+  status_writer_ = check_created(publisher_.create_datawriter(status_topic_, wire::status_writer_qos()),
+                                 "writer on rt/contimo/status (--ros2; under DDS Security the permissions must grant it)");
 }
 
 Ros2Bridge::~Ros2Bridge() { stop(std::chrono::milliseconds(0)); }
 
 void Ros2Bridge::start() {
   request_reader_ = check_created(subscriber_.create_datareader(request_topic_, wire::request_reader_qos(), this),
-                                  ros2::ik_request_topic);
+                                  "reader on rq/contimo/ikRequest (--ros2; under DDS Security the permissions must grant it)");
 }
 
 void Ros2Bridge::on_data_available(fdds::DataReader* reader) {

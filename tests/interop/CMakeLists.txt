@@ -1,5 +1,6 @@
 # Vendor interop: contimo-cyclone (Cyclone DDS, C) against a real contimod on a feature-test domain (160..229),
-# its answers compared with `contimo --local --json`. Label interop; ~3 s.
+# its answers compared with `contimo --local --json`, and the same under the daemon's ROS 2 names (test_ros2.cpp:
+# contimod --ros2, a Fast DDS caller beside). Label interop; ~15 s.
 add_executable(test_interop_cyclone test_cyclone.cpp test_ros2.cpp ${CMAKE_SOURCE_DIR}/tests/service/support/asan_options.cpp)
 target_include_directories(test_interop_cyclone PRIVATE ${CMAKE_SOURCE_DIR}/tests/service)
 target_link_libraries(test_interop_cyclone PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
