@@ -9,7 +9,7 @@ idlc_generate(TARGET contimo_cyclone_types FILES ${CMAKE_SOURCE_DIR}/idl/contimo
               DEFAULT_EXTENSIBILITY final NO_TYPE_INFO)
 idlc_generate(TARGET contimo_cyclone_ros2_types FILES ${CMAKE_SOURCE_DIR}/idl/ros2/contimo_ros2.idl
               DEFAULT_EXTENSIBILITY final NO_TYPE_INFO)
-add_executable(contimo-cyclone contimo_cyclone.c session.c ros2_session.c sample_identity.c json_out.c)
+add_executable(contimo-cyclone contimo_cyclone.c endpoints.c session.c ros2_session.c sample_identity.c json_out.c)
 # Threads: sample_identity.c's lock (the hook runs on Cyclone's receive thread).
 find_package(Threads REQUIRED)
 target_link_libraries(contimo-cyclone PRIVATE contimo_cyclone_types contimo_cyclone_ros2_types CycloneDDS::ddsc

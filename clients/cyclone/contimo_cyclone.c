@@ -342,7 +342,7 @@ static int run_ros2(const char* command, const char* robot, const double target[
   if (cc_ros2_open(&s, domain) != 0) return EXIT_UNAVAILABLE;
   int rc;
   if (strcmp(command, "status") == 0) {
-    rc = run_status(s.participant, s.status_reader, ros2_status, deadline);
+    rc = run_status(s.e.participant, s.e.status_reader, ros2_status, deadline);
   } else {
     contimo_srv_dds__Ik_Request_ request;
     memset(&request, 0, sizeof request);
@@ -464,7 +464,7 @@ int main(int argc, char** argv) {
   }
   int rc;
   if (strcmp(command, "status") == 0) {
-    rc = run_status(s.participant, s.status_reader, own_status, deadline);
+    rc = run_status(s.e.participant, s.e.status_reader, own_status, deadline);
   } else if (cc_wait_for_service(&s, deadline) != 0) {
     fprintf(stderr, "contimo-cyclone: no daemon answered on domain %u within %g s\n", (unsigned)domain, timeout_s);
     rc = EXIT_UNAVAILABLE;

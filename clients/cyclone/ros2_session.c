@@ -12,31 +12,6 @@ static const char* const status_topic = "rt/contimo/status";
 static const char* const request_topic = "rq/contimo/ikRequest";
 static const char* const reply_topic = "rr/contimo/ikReply";
 
-static int failed(const char* what, dds_return_t rc) {
-  fprintf(stderr, "contimo-cyclone: %s: %s\n", what, dds_strretcode(rc));
-  return rc < 0 ? rc : -1;
-}
-
-/* Reliable and volatile (ROS 2's default service QoS, and the daemon's), a history deep enough for every
- * caller's replies, which all arrive here. */
-static dds_qos_t* service_qos(void) {
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 256);
-  return q;
-}
-
-/* Transient local, depth 1: a ROS 2 subscription with a "latched" profile; without a key, one instance, so the
- * latest sample of any daemon. */
-static dds_qos_t* status_qos(void) {
-  dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-  return q;
-}
-
 /* Puts the identity hook on the reply type before the first reply arrives: a sample of that type written and read
  * locally, on a topic and in a partition of this process's own (no peer matches it or sees the sample), shows the
  * type Cyclone uses for every topic of that type in the domain. Without it, the first reply of the process would be
@@ -48,7 +23,7 @@ static void hook_reply_type(dds_entity_t participant) {
       dds_create_topic(participant, &contimo_srv_dds__Ik_Response__desc, "contimo_cyclone_probe", NULL, NULL);
   if (topic < 0) return;
   const char* partitions[] = {partition};
-  dds_qos_t* q = service_qos();
+  dds_qos_t* q = cc_request_reply_qos(1);
   dds_qset_partition(q, 1, partitions);
   const dds_entity_t pub = dds_create_publisher(participant, q, NULL);
   const dds_entity_t sub = dds_create_subscriber(participant, q, NULL);
@@ -71,55 +46,23 @@ static void hook_reply_type(dds_entity_t participant) {
 
 int cc_ros2_open(cc_ros2* s, uint32_t domain) {
   memset(s, 0, sizeof *s);
-  s->participant = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
-  if (s->participant < 0) return failed("dds_create_participant", s->participant);
-  const dds_entity_t t_request =
-      dds_create_topic(s->participant, &contimo_srv_dds__Ik_Request__desc, request_topic, NULL, NULL);
-  const dds_entity_t t_reply =
-      dds_create_topic(s->participant, &contimo_srv_dds__Ik_Response__desc, reply_topic, NULL, NULL);
-  const dds_entity_t t_status =
-      dds_create_topic(s->participant, &contimo_msg_dds__ServiceStatus__desc, status_topic, NULL, NULL);
-  int rc = 0;
-  if (t_request < 0) rc = failed("create topic rq/contimo/ikRequest", t_request);
-  else if (t_reply < 0) rc = failed("create topic rr/contimo/ikReply", t_reply);
-  else if (t_status < 0) rc = failed("create topic rt/contimo/status", t_status);
-  dds_qos_t* sq = service_qos();
-  dds_qos_t* st = status_qos();
-  if (rc == 0) {
-    hook_reply_type(s->participant);
-    s->request_writer = dds_create_writer(s->participant, t_request, sq, NULL);
-    s->reply_reader = dds_create_reader(s->participant, t_reply, sq, NULL);
-    s->status_reader = dds_create_reader(s->participant, t_status, st, NULL);
-    if (s->request_writer < 0) rc = failed("create the request writer", s->request_writer);
-    else if (s->reply_reader < 0) rc = failed("create the reply reader", s->reply_reader);
-    else if (s->status_reader < 0) rc = failed("create the status reader", s->status_reader);
-  }
-  dds_delete_qos(sq);
-  dds_delete_qos(st);
+  /* Reliable and volatile (ROS 2's default service QoS, and the daemon's); deep enough for every caller's replies,
+   * which all arrive at this reader. */
+  dds_qos_t* q = cc_request_reply_qos(256);
+  int rc = cc_endpoints_open(&s->e, domain, (cc_topic){request_topic, &contimo_srv_dds__Ik_Request__desc},
+                             (cc_topic){reply_topic, &contimo_srv_dds__Ik_Response__desc},
+                             (cc_topic){status_topic, &contimo_msg_dds__ServiceStatus__desc}, q, hook_reply_type);
+  dds_delete_qos(q);
   dds_guid_t guid;
-  if (rc == 0 && (rc = dds_get_guid(s->request_writer, &guid)) < 0) rc = failed("the request writer's GUID", rc);
-  if (rc == 0) {
-    memcpy(s->writer_guid, guid.v, sizeof s->writer_guid);
-    s->waitset = dds_create_waitset(s->participant);
-    const dds_entity_t cond = dds_create_readcondition(s->reply_reader, DDS_ANY_STATE);
-    if (s->waitset < 0 || cond < 0 || dds_waitset_attach(s->waitset, cond, 0) < 0) rc = failed("waitset", -1);
+  if (rc == 0 && (rc = dds_get_guid(s->e.request_writer, &guid)) < 0) {
+    rc = cc_failed("the request writer's GUID", rc);
+    cc_ros2_close(s);
   }
-  if (rc != 0) cc_ros2_close(s);
+  if (rc == 0) memcpy(s->writer_guid, guid.v, sizeof s->writer_guid);
   return rc;
 }
 
-void cc_ros2_close(cc_ros2* s) {
-  if (s->participant > 0) dds_delete(s->participant);
-  s->participant = 0;
-}
-
-static int matched(const cc_ros2* s) {
-  dds_publication_matched_status_t p;
-  dds_subscription_matched_status_t r;
-  if (dds_get_publication_matched_status(s->request_writer, &p) < 0) return 0;
-  if (dds_get_subscription_matched_status(s->reply_reader, &r) < 0) return 0;
-  return p.current_count > 0 && r.current_count > 0;
-}
+void cc_ros2_close(cc_ros2* s) { cc_endpoints_close(&s->e); }
 
 /* Takes replies until one is related to a request of ours numbered first..s->written, or `until` passes.
  * 1: found (out filled), 0: not yet, <0: a DDS error. */
@@ -128,8 +71,8 @@ static int take_ours(cc_ros2* s, int64_t first, dds_time_t until, contimo_srv_dd
   for (;;) {
     struct ddsi_serdata* d = NULL;
     dds_sample_info_t info;
-    const dds_return_t n = dds_takecdr(s->reply_reader, &d, 1, &info, 0);
-    if (n < 0) return failed("take a reply", n);
+    const dds_return_t n = dds_takecdr(s->e.reply_reader, &d, 1, &info, 0);
+    if (n < 0) return cc_failed("take a reply", n);
     if (n == 1) {
       cc_sample_identity id;
       int ours = 0;
@@ -145,7 +88,7 @@ static int take_ours(cc_ros2* s, int64_t first, dds_time_t until, contimo_srv_dd
         memset(out, 0, sizeof *out);
         const bool ok = ddsi_serdata_to_sample(d, out, NULL, NULL);
         ddsi_serdata_unref(d);
-        if (!ok) return failed("decode a reply", -1);
+        if (!ok) return cc_failed("decode a reply", -1);
         *answered = id.sequence_number;
         return 1;
       }
@@ -153,8 +96,8 @@ static int take_ours(cc_ros2* s, int64_t first, dds_time_t until, contimo_srv_dd
       continue;
     }
     if (dds_time() >= until) return 0;
-    const dds_return_t w = dds_waitset_wait_until(s->waitset, NULL, 0, until);
-    if (w < 0) return failed("wait for a reply", w);
+    const dds_return_t w = dds_waitset_wait_until(s->e.waitset, NULL, 0, until);
+    if (w < 0) return cc_failed("wait for a reply", w);
   }
 }
 
@@ -162,14 +105,14 @@ int cc_ros2_ik(cc_ros2* s, const contimo_srv_dds__Ik_Request_* request, dds_time
                contimo_srv_dds__Ik_Response_* out, int* sends, int64_t* answered, int* foreign) {
   *sends = 0;
   *foreign = 0;
-  while (!matched(s)) {
+  while (!cc_endpoints_matched(&s->e)) {
     if (dds_time() >= deadline) return -1;
     dds_sleepfor(DDS_MSECS(5));
   }
   const int64_t first = s->written + 1;
   for (;;) {
-    const dds_return_t rc = dds_write(s->request_writer, request);
-    if (rc < 0) return failed("write a request", rc);
+    const dds_return_t rc = dds_write(s->e.request_writer, request);
+    if (rc < 0) return cc_failed("write a request", rc);
     ++s->written;
     ++*sends;
     dds_time_t until = dds_time() + DDS_MSECS(200);
