@@ -3,7 +3,9 @@
 // comparison of their JSON answers. Needs CYCLONE_CLIENT_PATH, CONTIMO_CLI_PATH (tests/interop/CMakeLists.txt).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -59,6 +61,23 @@ inline void expect_equal_to_local(int domain, const std::string& args, int statu
   const json cj = parse(c);
   EXPECT_FALSE(cj.empty());
   expect_same(cj, parse(l));
+}
+
+// `contimo-cyclone [cyclone_flags] status` until the sample counts an ik (the daemon publishes once a second;
+// bounded: 40 tries, 100 ms apart). The last sample read; a failure when none could be read.
+inline json status_counting_ik(int domain, const std::string& cyclone_flags = "") {
+  json s;
+  for (int i = 0; i < 40; ++i) {
+    const CommandOutput o = run_command(cyclone(domain, cyclone_flags + "status"));
+    if (o.status != 0) {
+      ADD_FAILURE() << "no status sample over Cyclone DDS (" << cyclone_flags << "status)";
+      return s;
+    }
+    s = parse(o);
+    if (s.contains("counts") && s["counts"].contains("ik")) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return s;
 }
 
 }  // namespace contimo::test_support::interop

@@ -48,15 +48,7 @@ TEST_F(CycloneInterop, APlanSpecFromStandardInput) {
 TEST_F(CycloneInterop, ReadsTheStatusTopic) {
   const int d = daemon_.domain();
   ASSERT_EQ(run_command(cyclone(d, "--robot cdr ik --position 0.075,0,-0.175")).status, 0);
-  // The daemon publishes once a second; wait (bounded) for a sample that counts the Cyclone client's ik.
-  json s;
-  for (int i = 0; i < 40; ++i) {
-    const CommandOutput o = run_command(cyclone(d, "status"));
-    ASSERT_EQ(o.status, 0) << "no status sample over Cyclone DDS";
-    s = parse(o);
-    if (s.contains("counts") && s["counts"].contains("ik")) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  json s = status_counting_ik(d);  // one that counts the Cyclone client's ik
   EXPECT_EQ(s.value("version", ""), CONTIMO_VERSION);
   EXPECT_FALSE(s.value("instance_id", "").empty());
   EXPECT_EQ(s.at("robots"), json::array({"cdr", "planar"}));

@@ -158,15 +158,7 @@ TEST_F(CycloneRos2, EachCallerTakesOnlyTheRepliesToItsOwnRequests) {
 TEST_F(CycloneRos2, ReadsTheStatusTopic) {
   const int d = daemon_.domain();
   ASSERT_EQ(run_command(cyclone(d, "--ros2 --robot cdr ik --position 0.075,0,-0.175 2>/dev/null")).status, 0);
-  // The daemon publishes once a second; wait (bounded) for a sample that counts the ik.
-  json s;
-  for (int i = 0; i < 40; ++i) {
-    const CommandOutput o = run_command(cyclone(d, "--ros2 status"));
-    ASSERT_EQ(o.status, 0) << "no status sample on rt/contimo/status";
-    s = parse(o);
-    if (s.contains("counts") && s["counts"].contains("ik")) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  json s = status_counting_ik(d, "--ros2 ");  // on rt/contimo/status
   EXPECT_EQ(s.value("version", ""), CONTIMO_VERSION);
   EXPECT_EQ(s.at("robots"), json::array({"cdr", "planar"}));
   EXPECT_GE(s["counts"]["ik"].value("ok", 0), 1) << s.dump();  // a resend may have been answered too
