@@ -165,7 +165,9 @@ TEST_F(CycloneRos2, ReadsTheStatusTopic) {
   EXPECT_EQ(s.value("malformed", -1), 0);
   const CommandOutput f = run_command(std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(d) + " status --json");
   ASSERT_EQ(f.status, 0);
-  EXPECT_EQ(parse(f).value("instance_id", ""), s.value("instance_id", ""));  // the same daemon on both topics
+  const json fast = parse(f).at("instances");  // {"instances": [...]}, one daemon here
+  ASSERT_EQ(fast.size(), 1u) << f.out;
+  EXPECT_EQ(fast[0].value("instance_id", ""), s.value("instance_id", ""));  // the same daemon on both topics
 }
 
 TEST(CycloneRos2Usage, RosModeServesIkAndStatusOnly) {
