@@ -2,7 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_library(contimo_workspace src/workspace.cpp src/workspace_output.cpp src/tube_clearance.cpp src/design_study.cpp)
+add_library(contimo_workspace src/workspace.cpp src/cdr_cells.cpp src/workspace_output.cpp src/tube_clearance.cpp src/design_study.cpp)
 add_library(contimo::workspace ALIAS contimo_workspace)
 target_include_directories(contimo_workspace PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

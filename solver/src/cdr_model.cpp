@@ -97,6 +97,32 @@ int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>
   return n;
 }
 
+int CdrModel::chain_roots_between(int i, const Vec3& c, double theta_lo, double theta_hi,
+                                  std::array<ChainRoot, kMaxRoots>& roots) const {
+  // chain_roots' bending_range scan, step for step (the same grid values and brackets), refining fewer roots.
+  const Chain& ch = chains_[static_cast<std::size_t>(i)];
+  const Eigen::Vector2d uxy = ch.u.head<2>();
+  const double c2 = c.head<2>().squaredNorm(), cu = -2.0 * c.head<2>().dot(uxy), u2 = uxy.squaredNorm();
+  const int cells = std::min(kGrid, bending_cells_);
+  std::array<double, kGrid + 1> values;
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(cells); ++k) {
+    const double q = (c.z() + grid_h_[k]) * ch.inv_sin_alpha;
+    values[k] = c2 + q * (cu + q * u2) - grid_rho2_[k];
+  }
+  auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
+  auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
+  auto wanted = [&](double lo, double hi) { return hi >= theta_lo && lo <= theta_hi; };
+  std::array<double, kMaxRoots> thetas;
+  const int n = scan_roots(0.0, kPi * cells / kGrid, cells, grid_f, f, thetas.data(), kMaxRoots, nullptr, wanted);
+  int out = 0;
+  for (int r = 0; r < n; ++r) {
+    const double t = thetas[static_cast<std::size_t>(r)];
+    if (std::isnan(t)) continue;
+    roots[static_cast<std::size_t>(out++)] = {t, (c.z() + reach(t).h) / ch.sin_alpha - ch.offset};
+  }
+  return out;
+}
+
 void CdrModel::do_ik(const IkRequest& request, Solution& out) const {
   out.pose = request.target;
   out.seed_source = request.seed ? SeedSource::request : SeedSource::default_seed;

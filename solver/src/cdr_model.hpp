@@ -29,6 +29,17 @@ class CdrModel final : public RobotModel {
   int chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations = nullptr,
                   Search search = Search::everywhere, double q_seed = 0.0) const;
 
+  //! chain_roots(..., Search::bending_range) without refining the roots bracketed outside [theta_lo, theta_hi]:
+  //! returns those within (the same values), for callers that drop the others anyway (the workspace grid).
+  int chain_roots_between(int i, const Vec3& c, double theta_lo, double theta_hi,
+                          std::array<ChainRoot, kMaxRoots>& roots) const;
+
+  //! The bracketing grid chain_roots scans: theta_k = k pi / kGrid, with h(theta_k) and rho(theta_k)^2 as it
+  //! uses them (the workspace analysis repeats its grid values bit for bit to rule cells out without roots).
+  static constexpr int kGrid = 64;
+  const std::array<double, kGrid + 1>& grid_h() const { return grid_h_; }
+  const std::array<double, kGrid + 1>& grid_rho2() const { return grid_rho2_; }
+
  protected:
   void do_ik(const IkRequest& request, Solution& out) const override;
   void do_fk(const FkRequest& request, Solution& out) const override;
@@ -51,7 +62,6 @@ class CdrModel final : public RobotModel {
   // Fills A, B, J and the singularity measures from pose, actuation, bending angles and planes.
   void finish(Solution& out) const;
 
-  static constexpr int kGrid = 64;  // samples of [0, pi] for bracketing IK roots
   const CdrParams& p_;
   std::array<Chain, 3> chains_;
   int bending_cells_ = kGrid;  // grid cells covering [0, max bending] and one more

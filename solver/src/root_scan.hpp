@@ -38,8 +38,14 @@ double refine_root(F&& f, double lo, double hi, double f_lo, double f_hi, int* i
 //! Two roots inside one pair of cells (near a tangency, the workspace boundary) show up as an extremum of
 //! the grid values that a parabola through them says may cross zero; a search for the extremum decides.
 //! Writes at most `max_roots` roots in increasing order and returns their count.
-template <class Grid, class F>
-int scan_roots(double t0, double t1, int cells, Grid&& grid, F&& f, double* roots, int max_roots, int* iterations) {
+//! `wanted(lo, hi)` (optional) says whether a root bracketed in [lo, hi] is needed: one that is not is counted
+//! and written as NaN without refining it, so the roots that are refined are exactly those of a scan without it.
+struct AllRoots {
+  bool operator()(double, double) const { return true; }
+};
+template <class Grid, class F, class Wanted = AllRoots>
+int scan_roots(double t0, double t1, int cells, Grid&& grid, F&& f, double* roots, int max_roots, int* iterations,
+               Wanted&& wanted = Wanted{}) {
   const double dt = (t1 - t0) / cells;
   auto at = [&](int k) { return t0 + dt * k; };
   int n = 0;
@@ -53,7 +59,7 @@ int scan_roots(double t0, double t1, int cells, Grid&& grid, F&& f, double* root
       roots[n++] = at(k);
       root_here = true;
     } else if (g1 != 0.0 && (g1 < 0.0) != (g2 < 0.0)) {
-      roots[n++] = refine_root(f, at(k - 1), at(k), g1, g2, iterations);
+      roots[n++] = wanted(at(k - 1), at(k)) ? refine_root(f, at(k - 1), at(k), g1, g2, iterations) : std::nan("");
       root_here = true;
     } else if (!root_in_last_cell && (g1 - g0) * (g2 - g1) < 0.0) {
       // g1 is a grid extremum; does the function cross zero near it?
@@ -86,8 +92,9 @@ int scan_roots(double t0, double t1, int cells, Grid&& grid, F&& f, double* root
           }
         }
         if ((fm < 0.0) != (g1 < 0.0) && n + 2 <= max_roots) {
-          roots[n++] = refine_root(f, at(k - 2), tm, g0, fm, iterations);
-          roots[n++] = refine_root(f, tm, at(k), fm, g2, iterations);
+          const bool want = wanted(at(k - 2), at(k));
+          roots[n++] = want ? refine_root(f, at(k - 2), tm, g0, fm, iterations) : std::nan("");
+          roots[n++] = want ? refine_root(f, tm, at(k), fm, g2, iterations) : std::nan("");
           root_here = true;
         }
       }

@@ -68,6 +68,17 @@ inline TubeAxis tube_axis(const CdrParams& p, const Chain& c, double q, const Ve
   return ax;
 }
 
+//! tube_axis's top and dir only (the same expressions, so the same values), for checks that need no gradient.
+inline TubeAxis tube_line(const CdrParams& p, const Chain& c, double q, const Vec2& w) {
+  const double L = p.joint_length, t = w.norm();
+  const double sh = arc::sinc(0.5 * t), st = arc::sinc(t);
+  const double b = 0.5 * L * sh * sh;
+  TubeAxis ax;
+  ax.top = q * c.u + Vec3(b * w.x(), b * w.y(), -L * st);
+  ax.dir = Vec3(st * w.x(), st * w.y(), -std::cos(t));
+  return ax;
+}
+
 //! Closest points p1 + s d1, p2 + r d2 of two segments, s and r in [0, 1] (Ericson, Real-Time Collision Detection 5.1.9).
 inline void closest_params(const Vec3& p1, const Vec3& d1, const Vec3& p2, const Vec3& d2, double& s, double& r) {
   const Vec3 w0 = p1 - p2;

@@ -45,13 +45,15 @@ inline Body body(const CdrParams& p, const Chain& c, double q, const Vec2& w) {
     const double dx = L * f * arc::versinc(f * t), dz = L * f * arc::sinc(f * t);
     return Vec3(dx * e.x(), dx * e.y(), -dz);
   };
+  const Vec3 half = step(0.5), whole = step(1.0);  // each used twice (the workspace grid calls this per cell)
   Body b;
   b[0] = S;
-  b[1] = S + step(0.5);
-  b[2] = S + step(1.0);
-  b[3] = b[2] + D * Vec3(std::sin(t) * e.x(), std::sin(t) * e.y(), -std::cos(t));
-  b[5] = b[3] + step(1.0);
-  b[4] = b[5] - step(0.5);
+  b[1] = S + half;
+  b[2] = S + whole;
+  const double st = std::sin(t);
+  b[3] = b[2] + D * Vec3(st * e.x(), st * e.y(), -std::cos(t));
+  b[5] = b[3] + whole;
+  b[4] = b[5] - half;
   return b;
 }
 
@@ -123,6 +125,47 @@ inline InterferenceHit structural_interference(const CdrParams& p, const std::ar
     }
   }
   return best;
+}
+
+//! Whether the segments of a and b could come closer than `gap`: false only when their bounding boxes are more
+//! than gap (plus 1 nm, above any rounding of segment_distance) apart on some axis combination. A segment lies in
+//! the box of its ends, so boxes that far apart keep every pair of their segments that far apart.
+template <std::size_t N, std::size_t M>
+inline bool boxes_within(const std::array<Vec3, N>& a, const std::array<Vec3, M>& b, double gap) {
+  Vec3 alo = a[0], ahi = a[0], blo = b[0], bhi = b[0];
+  for (const Vec3& v : a) alo = alo.cwiseMin(v), ahi = ahi.cwiseMax(v);
+  for (const Vec3& v : b) blo = blo.cwiseMin(v), bhi = bhi.cwiseMax(v);
+  const Vec3 apart = (blo - ahi).cwiseMax(alo - bhi).cwiseMax(Vec3::Zero());
+  const double limit = gap + 1e-9;
+  return apart.squaredNorm() <= limit * limit;
+}
+
+//! structural_interference(...).kind == none, for a platform already inside the design cuboid, answered
+//! faster: a pair of bodies (or a body and a guideway) whose bounding boxes are farther apart than the allowed
+//! distance cannot interfere, so their segment pairs are not measured. The workspace grid asks this per cell.
+inline bool structurally_clear(const CdrParams& p, const std::array<Chain, 3>& chains, const std::array<double, 3>& q,
+                               const std::array<Vec2, 3>& w) {
+  const CdrInterference& in = p.interference;
+  std::array<Body, 3> bodies;
+  for (std::size_t i = 0; i < 3; ++i) bodies[i] = body(p, chains[i], q[i], w[i]);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      if (!boxes_within(bodies[i], bodies[j], in.body_diameter)) continue;
+      for (std::size_t a = 0; a < 5; ++a)
+        for (std::size_t b = 0; b < 5; ++b)
+          if (segment_distance(bodies[i][a], bodies[i][a + 1], bodies[j][b], bodies[j][b + 1]) - in.body_diameter < 0.0)
+            return false;
+    }
+  for (std::size_t g = 0; g < 3; ++g) {
+    const std::array<Vec3, 2> rail{p.q_min * chains[g].u, p.q_max * chains[g].u};
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (i == g || !boxes_within(bodies[i], rail, in.guideway_clearance)) continue;
+      for (std::size_t a = 0; a < 5; ++a)
+        if (segment_distance(bodies[i][a], bodies[i][a + 1], rail[0], rail[1]) - in.guideway_clearance < 0.0)
+          return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace contimo::cdr

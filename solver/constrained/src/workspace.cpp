@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "cdr_cells.hpp"
 #include "cdr_geometry.hpp"
 #include "cdr_interference.hpp"
 #include "cdr_model.hpp"
@@ -48,63 +49,6 @@ void planar_box(const PlanarParams& p, double phi, Vec3& lo, Vec3& hi) {
   }
 }
 
-// 0: outside the limits; 1: inside; 2: inside the limits but every root combination interferes.
-int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const Vec3& P, bool interference) {
-  const CdrParams& p = m.description().cdr();
-  std::array<std::array<cdr::Vec2, CdrModel::kMaxRoots>, 3> w;
-  std::array<std::array<double, CdrModel::kMaxRoots>, 3> q;
-  std::array<int, 3> n{};
-  std::array<CdrModel::ChainRoot, CdrModel::kMaxRoots> roots;
-  if (p.interference.workspace_box) {
-    // The design cuboid bounds the workspace itself (CDR paper §2.2), interference checks or not.
-    Vec3 lo, hi;
-    cdr::workspace_box(p, lo, hi);
-    if ((P - lo).minCoeff() < 0.0 || (hi - P).minCoeff() < 0.0) return 0;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Vec3 c = P + chains[i].attach;
-    // Cheap necessary condition first: the tip is at most the straight length 2L + D from the guideway segment.
-    const double qs = std::clamp(c.dot(chains[i].u), p.q_min, p.q_max), reach = 2 * p.joint_length + p.tube_length;
-    if ((c - qs * chains[i].u).squaredNorm() > reach * reach) return 0;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Vec3 c = P + chains[i].attach;
-    const int found = m.chain_roots(static_cast<int>(i), c, roots);
-    for (int r = 0; r < found; ++r) {
-      const auto& cr = roots[static_cast<std::size_t>(r)];
-      if (cr.q < p.q_min || cr.q > p.q_max || cr.theta > p.max_bending) continue;
-      const Eigen::Vector2d d = c.head<2>() - cr.q * chains[i].u.head<2>();
-      const double dn = d.norm();
-      w[i][static_cast<std::size_t>(n[i])] = dn > 1e-12 ? Eigen::Vector2d(cr.theta * d / dn) : Eigen::Vector2d::Zero();
-      q[i][static_cast<std::size_t>(n[i])] = cr.q;
-      ++n[i];
-    }
-    if (n[i] == 0) return 0;
-  }
-  if (!interference) return 1;
-  // Any combination of feasible roots (working modes) whose tubes keep clear, and, with the structural model,
-  // whose translators keep clear of each other and of the guideways, makes the cell feasible.
-  const bool structural = p.interference.structural;
-  for (int a = 0; a < n[0]; ++a)
-    for (int b = 0; b < n[1]; ++b)
-      for (int c = 0; c < n[2]; ++c) {
-        const std::array<int, 3> k{a, b, c};
-        std::array<cdr::TubeAxis, 3> ax;
-        for (std::size_t i = 0; i < 3; ++i)
-          ax[i] = cdr::tube_axis(p, chains[i], q[i][static_cast<std::size_t>(k[i])], w[i][static_cast<std::size_t>(k[i])]);
-        if (!(cdr::tube_clearance(p, ax[0], ax[1]) >= 0.0 && cdr::tube_clearance(p, ax[0], ax[2]) >= 0.0 &&
-              cdr::tube_clearance(p, ax[1], ax[2]) >= 0.0))
-          continue;
-        if (!structural) return 1;
-        const std::array<double, 3> qs{q[0][static_cast<std::size_t>(a)], q[1][static_cast<std::size_t>(b)],
-                                       q[2][static_cast<std::size_t>(c)]};
-        const std::array<cdr::Vec2, 3> ws{w[0][static_cast<std::size_t>(a)], w[1][static_cast<std::size_t>(b)],
-                                          w[2][static_cast<std::size_t>(c)]};
-        if (cdr::structural_interference(p, chains, qs, ws, P).kind == cdr::InterferenceKind::none) return 1;
-      }
-  return 2;
-}
-
 // The grid of a request: cells centred on multiples of the resolution over the robot's bounding box, so grids
 // of different extents agree cell by cell.
 void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, std::array<int, 3>& cells) {
@@ -140,7 +84,7 @@ void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, st
 bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool interference) {
   const auto* m = dynamic_cast<const CdrModel*>(&model);
   if (!m || !position.allFinite()) return false;
-  return cdr_cell(*m, cdr::chains(m->description().cdr()), position, interference) == 1;
+  return cdr::cell_reference(*m, cdr::chains(m->description().cdr()), position, interference) == cdr::Cell::inside;
 }
 
 std::uint64_t workspace_cells(const RobotModel& model, const WorkspaceRequest& request) {
@@ -184,6 +128,9 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
   std::vector<std::size_t> rejected(static_cast<std::size_t>(threads), 0);
   const auto* cdr_model = dynamic_cast<const CdrModel*>(&model);
   const auto chains = cdr ? cdr::chains(model.description().cdr()) : std::array<cdr::Chain, 3>{};
+  std::vector<cdr::CellClassifier> classifier;  // one per thread (it holds the current height's slider positions)
+  if (cdr)
+    for (int t = 0; t < threads; ++t) classifier.emplace_back(*cdr_model, out.interference);
   auto work = [&](int t) {
     // Rows interleave across threads; each cell depends only on its centre, so results match any thread count.
     for (std::size_t row = static_cast<std::size_t>(t); row < rows && !stop.load(std::memory_order_relaxed);
@@ -191,12 +138,14 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
       const int iy = static_cast<int>(row % static_cast<std::size_t>(out.cells[1]));
       const int iz = static_cast<int>(row / static_cast<std::size_t>(out.cells[1]));
       std::uint8_t* cells = &out.inside[row * nx];
+      if (cdr && !req.reference) classifier[static_cast<std::size_t>(t)].set_height(out.centre(0, iy, iz).z());
       for (std::size_t ix = 0; ix < nx; ++ix) {
         const Vec3 c = out.centre(static_cast<int>(ix), iy, iz);
         if (cdr) {
-          const int v = cdr_cell(*cdr_model, chains, c, out.interference);
-          cells[ix] = v == 1;
-          rejected[static_cast<std::size_t>(t)] += v == 2;
+          const cdr::Cell v = req.reference ? cdr::cell_reference(*cdr_model, chains, c, out.interference)
+                                            : classifier[static_cast<std::size_t>(t)](c);
+          cells[ix] = v == cdr::Cell::inside;
+          rejected[static_cast<std::size_t>(t)] += v == cdr::Cell::interferes;
         } else {
           cells[ix] = model.ik(IkRequest{Vec3(c.x(), c.y(), req.phi), std::nullopt}).status == Status::ok;
         }

@@ -18,6 +18,9 @@ struct WorkspaceRequest {
   double phi = 0.0;           //!< planar: platform orientation [rad]
   bool interference = true;   //!< CDR: tubes at least a diameter apart (solver/MODELS.md §2.5)
   int threads = 1;            //!< worker threads for the CDR grid (results do not depend on it)
+  //! CDR: every cell by the reference method (all IK roots, then the checks) instead of the fast one that rules
+  //! cells out first (the same cells: solver/constrained/README.md "Workspace speed"); for tests and benchmarks.
+  bool reference = false;
 };
 
 struct WorkspaceProgress {
