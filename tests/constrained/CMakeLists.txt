@@ -11,6 +11,7 @@ add_executable(contimo_constrained_tests
   test_cdr_interference.cpp
   test_design_study.cpp
   test_planar_alpha.cpp
+  test_workspace_fast.cpp
 )
 target_link_libraries(contimo_constrained_tests PRIVATE contimo_constrained_internal contimo::planar_alpha GTest::gmock GTest::gtest_main)
 target_compile_definitions(contimo_constrained_tests PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
@@ -37,7 +38,7 @@ if(CONTIMO_BUILD_BENCHMARKS)
   target_compile_definitions(contimo_constrained_bench PRIVATE CONTIMO_SOURCE_ROBOT_DIR="${CONTIMO_SOURCE_ROBOT_DIR}")
   contimo_target_options(contimo_constrained_bench)
   add_test(NAME constrained.bench_smoke COMMAND contimo_constrained_bench --benchmark_min_time=0.01
-           --benchmark_filter=Constrained|Baseline)
+           --benchmark_filter=Constrained|Baseline|CdrDesignCells)
   set_tests_properties(constrained.bench_smoke PROPERTIES LABELS "bench")
 endif()
 

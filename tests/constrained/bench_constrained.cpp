@@ -165,6 +165,25 @@ void BM_CdrWorkspace(benchmark::State& state) {
   state.counters["vs_seed"] = w.measure * 1e9 / 9.47e7;
 }
 
+// One design of the CDR design study at its 10 mm cells (alpha = 70 deg, L = 60 mm, structural interferences and
+// the design cuboid on), one thread: the fast cell method and the reference it must agree with, in the same run.
+void BM_CdrDesignCells(benchmark::State& state, bool reference) {
+  RobotDescription d = robot("cdr").description();
+  std::get<CdrParams>(d.params).interference.structural = true;
+  std::get<CdrParams>(d.params).interference.workspace_box = true;
+  const auto model = make_model(d);
+  WorkspaceRequest r;
+  r.resolution = 0.01;
+  r.threads = 1;
+  r.reference = reference;
+  WorkspaceResult w;
+  for (auto _ : state) w = analyse_workspace(*model, r);
+  state.counters["volume_mm3"] = w.measure * 1e9;
+  state.counters["cells_inside"] = static_cast<double>(w.count);
+}
+
+BENCHMARK_CAPTURE(BM_CdrDesignCells, fast, false)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CdrDesignCells, reference, true)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/cold, "cdr", false, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ConstrainedIk, cdr/warm, "cdr", true, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ConstrainedIk, planar/cold, "planar", false, true)->Unit(benchmark::kMillisecond);
@@ -200,6 +219,25 @@ class RatioReporter : public contimo::test::RecordingReporter {
     }
     if (one > 0 && two > 0)
       std::cout << "pool throughput: 1 worker " << one << "/s, 2 workers " << two << "/s, ratio " << two / one << "\n";
+    // By prefix: the names carry the fixed iteration counts.
+    auto first = [](const std::map<std::string, double>& m, const std::string& prefix) {
+      const auto it = m.lower_bound(prefix);
+      return it != m.end() && it->first.compare(0, prefix.size(), prefix) == 0 ? it->second : 0.0;
+    };
+    // Wall time: the cells are computed on a worker thread (the calling one only watches), which the benchmark's
+    // CPU clock of the calling thread does not see.
+    auto volume = [&](const std::string& prefix) {
+      for (const auto& kv : counters_)
+        if (kv.first.compare(0, prefix.size(), prefix) == 0 && kv.first.find(":volume_mm3") != std::string::npos)
+          return kv.second;
+      return 0.0;
+    };
+    const double fast = first(real_ns_, "BM_CdrDesignCells/fast"), ref = first(real_ns_, "BM_CdrDesignCells/reference");
+    if (fast > 0 && ref > 0)
+      std::cout << "CDR design at 10 mm, one worker thread, wall time: fast cells " << fast << " ms, reference " << ref
+                << " ms, reference / fast " << ref / fast << " (volumes "
+                << volume("BM_CdrDesignCells/fast") << " and "
+                << volume("BM_CdrDesignCells/reference") << " mm^3)\n";
   }
 };
 

@@ -79,6 +79,28 @@ void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, st
   }
 }
 
+// Whether the CDR is its own mirror image in the XZ plane (y -> -y): every chain's guideway azimuth and
+// attachment negated is another chain's, at the same radius (the robot files' 0, 120, 240 deg layout is). Its
+// workspace is then mirror-symmetric too: the mirrored chains reach the mirrored cell with mirrored roots, and
+// the interference checks are distances, which a mirror keeps. (Floating point may round a cell exactly on a
+// limit differently on the two sides; the tests compare the volumes with the reference's.)
+bool mirror_symmetric(const CdrParams& p) {
+  constexpr double kTwoPi = 6.28318530717958647692;
+  auto same_angle = [&](double a, double b) {
+    const double d = std::remainder(a - b, kTwoPi);
+    return std::abs(d) < 1e-12;
+  };
+  for (std::size_t i = 0; i < 3; ++i) {
+    bool found = false;
+    for (std::size_t j = 0; j < 3 && !found; ++j)
+      found = same_angle(p.azimuth[j], -p.azimuth[i]) &&
+              (p.attach_radius[i] == 0.0 || same_angle(p.attach_angle[j], -p.attach_angle[i])) &&
+              p.attach_radius[j] == p.attach_radius[i];
+    if (!found) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool interference) {
@@ -125,18 +147,29 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> rows_done{0};
   const int threads = req.threads;
-  std::vector<std::size_t> rejected(static_cast<std::size_t>(threads), 0);
+  std::vector<std::uint32_t> rejected(rows, 0);  // per row
   const auto* cdr_model = dynamic_cast<const CdrModel*>(&model);
   const auto chains = cdr ? cdr::chains(model.description().cdr()) : std::array<cdr::Chain, 3>{};
   std::vector<cdr::CellClassifier> classifier;  // one per thread (it holds the current height's slider positions)
   if (cdr)
     for (int t = 0; t < threads; ++t) classifier.emplace_back(*cdr_model, out.interference);
+  // The fast method on a robot that is its own mirror image in the XZ plane: the row at -y is the row at y.
+  const int ny = out.cells[1], y0 = static_cast<int>(std::lround(out.origin.y() / res));
+  const bool mirror = cdr && !req.reference && mirror_symmetric(model.description().cdr());
+  auto mirrored_from = [&](int iy) {  // the row index this row copies, or -1
+    const int from = -2 * y0 - iy;
+    return mirror && y0 + iy < 0 && from >= 0 && from < ny ? from : -1;
+  };
   auto work = [&](int t) {
     // Rows interleave across threads; each cell depends only on its centre, so results match any thread count.
     for (std::size_t row = static_cast<std::size_t>(t); row < rows && !stop.load(std::memory_order_relaxed);
          row += static_cast<std::size_t>(threads)) {
       const int iy = static_cast<int>(row % static_cast<std::size_t>(out.cells[1]));
       const int iz = static_cast<int>(row / static_cast<std::size_t>(out.cells[1]));
+      if (mirrored_from(iy) >= 0) {  // filled in after the others
+        rows_done.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
       std::uint8_t* cells = &out.inside[row * nx];
       if (cdr && !req.reference) classifier[static_cast<std::size_t>(t)].set_height(out.centre(0, iy, iz).z());
       for (std::size_t ix = 0; ix < nx; ++ix) {
@@ -145,7 +178,7 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
           const cdr::Cell v = req.reference ? cdr::cell_reference(*cdr_model, chains, c, out.interference)
                                             : classifier[static_cast<std::size_t>(t)](c);
           cells[ix] = v == cdr::Cell::inside;
-          rejected[static_cast<std::size_t>(t)] += v == cdr::Cell::interferes;
+          rejected[row] += v == cdr::Cell::interferes;
         } else {
           cells[ix] = model.ik(IkRequest{Vec3(c.x(), c.y(), req.phi), std::nullopt}).status == Status::ok;
         }
@@ -178,8 +211,15 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
     return out;
   }
   report();
+  for (std::size_t row = 0; row < rows; ++row) {
+    const int from = mirrored_from(static_cast<int>(row % static_cast<std::size_t>(ny)));
+    if (from < 0) continue;
+    const std::size_t src = row - row % static_cast<std::size_t>(ny) + static_cast<std::size_t>(from);
+    std::copy_n(&out.inside[src * nx], nx, &out.inside[row * nx]);
+    rejected[row] = rejected[src];
+  }
   for (std::uint8_t v : out.inside) out.count += v;
-  for (std::size_t r : rejected) out.rejected_by_interference += r;
+  for (std::uint32_t r : rejected) out.rejected_by_interference += r;
   out.measure = static_cast<double>(out.count) * res * res * (cdr ? res : 1.0);
   out.status = Status::ok;
   return out;
