@@ -102,7 +102,7 @@ TEST(ConstrainedE2E, EachInjectedFaultCostsOneRequestAndTheStatusTopicCountsTheR
 
 TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   const int domain = test_domain();
-  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0"});
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0", "--job-max-cells", "100000000"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   // Completed: planar, coarse, through the library's whole-job helper.
@@ -127,7 +127,7 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
   EXPECT_EQ(client::workspace_of(again)->count, want.count);
   EXPECT_EQ(other.job_result(done.job_id ^ 0x5a5a).code, Code::invalid_request);
 
-  // Cancelled: CDR at 5 mm runs for seconds. Feedback gaps and the cancel's latency measured here.
+  // Cancelled: CDR at 2.5 mm (80 M cells: the daemon's limit is raised for it) runs for seconds. Feedback gaps and the cancel's latency measured here.
   std::mutex m;
   std::vector<std::pair<Clock::time_point, client::JobInfo>> fb;
   c.on_feedback([&](const client::JobInfo& j) {
@@ -135,7 +135,7 @@ TEST(ConstrainedE2E, WorkspaceJobFeedbackCancelAndResultOverDds) {
     fb.emplace_back(Clock::now(), j);
   });
   WorkspaceRequest cdr;
-  cdr.resolution = 0.005;
+  cdr.resolution = 0.0025;
   const client::Result start = c.job_start_workspace("cdr", cdr);
   ASSERT_EQ(start.code, Code::ok) << start.message;
   const uint64_t id = client::job_of(start)->job_id;
@@ -234,12 +234,12 @@ TEST(ConstrainedE2E, TheLoadToolsInProcessTwinGivesTheDaemonsAnswers) {
 // Ctrl-C on `contimo workspace` (daemon mode) cancels the daemon's job and exits 130.
 TEST(ConstrainedE2E, CtrlCOnTheCliCancelsTheDaemonsJob) {
   const int domain = test_domain();
-  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0"});
+  ConstrainedDaemon daemon(domain, {"--ipopt-workers", "0", "--job-max-cells", "100000000"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   Process cli({"/bin/sh", "-c",
                "exec " + std::string(CONTIMO_CLI_PATH) + " --domain " + std::to_string(domain) +
-                   " workspace --robot cdr --resolution 0.005 >/dev/null 2>&1"});
+                   " workspace --robot cdr --resolution 0.0025 >/dev/null 2>&1"});
   auto jobs_running = [&] {
     auto st = c.status(Ms(1500));
     return st.empty() ? -1 : st[0].jobs_running;

@@ -294,12 +294,15 @@ TEST(JobWire, ACellProductPastSixtyFourBitsIsRefused) {
   EXPECT_TRUE(w->at(0, 0, 0) && w->at(3, 2, 1));
 }
 
-// A CDR job at 5 mm runs for seconds here: feedback at least once a second, and a cancel stops it within 100 ms.
+// A CDR job at 2.5 mm (80 M cells, above the default limit) runs for seconds here: feedback at least once a
+// second, and a cancel stops it within 100 ms. (5 mm takes about a second since the fast cell method.)
 TEST(EngineJobs, FeedbackEverySecondAndCancelWithin100ms) {
   RecordingSink sink;
-  Engine e(config(0), sink);
+  EngineConfig c = config(0);
+  c.jobs.max_cells = 100'000'000;
+  Engine e(c, sink);
   e.start();
-  e.submit(job_start(1, "cdr", 0.005), Route());
+  e.submit(job_start(1, "cdr", 0.0025), Route());
   auto started = sink.reply_to(1);
   ASSERT_TRUE(started);
   ASSERT_EQ(code(started->reply), Code::ok) << started->reply.message();
