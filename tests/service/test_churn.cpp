@@ -112,13 +112,15 @@ TEST(Churn, ShortLivedClientsBesideALoadedDaemonKeepBeingAccepted) {
 // the job is cancelled (jobs_orphaned), and with --max-jobs 1 a new job can start.
 TEST(Churn, AClientKilledMidJobHasItsJobCancelled) {
   const int domain = test_domain();
-  Daemon daemon(domain, {"--max-jobs", "1"});
+  // The long job: the CDR at 2 mm (156 M cells, above the default limit): 4 mm finishes within the lease since
+  // the CDR's fast cell method.
+  Daemon daemon(domain, {"--max-jobs", "1", "--job-max-cells", "200000000"});
   client::Client c(client_options(domain));
   ASSERT_TRUE(c.wait_for_service(Ms(10000)));
   const auto s0 = test_support::daemon_status(c);
   ASSERT_TRUE(s0);
   Process job({"/bin/sh", "-c",
-               "exec " + cli(domain) + " --timeout 120 workspace --robot cdr --resolution 0.004 >/dev/null 2>&1"});
+               "exec " + cli(domain) + " --timeout 120 workspace --robot cdr --resolution 0.002 >/dev/null 2>&1"});
   ASSERT_TRUE(wait_status(c, [](const Status& s) { return s.jobs_running == 1; }, Ms(10000)));
   job.signal(SIGKILL);
   ASSERT_EQ(job.wait(Ms(5000)), 128 + SIGKILL);
