@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "cdr_cells.hpp"
 #include "cdr_geometry.hpp"
 #include "cdr_interference.hpp"
 #include "cdr_model.hpp"
@@ -48,63 +49,6 @@ void planar_box(const PlanarParams& p, double phi, Vec3& lo, Vec3& hi) {
   }
 }
 
-// 0: outside the limits; 1: inside; 2: inside the limits but every root combination interferes.
-int cdr_cell(const CdrModel& m, const std::array<cdr::Chain, 3>& chains, const Vec3& P, bool interference) {
-  const CdrParams& p = m.description().cdr();
-  std::array<std::array<cdr::Vec2, CdrModel::kMaxRoots>, 3> w;
-  std::array<std::array<double, CdrModel::kMaxRoots>, 3> q;
-  std::array<int, 3> n{};
-  std::array<CdrModel::ChainRoot, CdrModel::kMaxRoots> roots;
-  if (p.interference.workspace_box) {
-    // The design cuboid bounds the workspace itself (CDR paper §2.2), interference checks or not.
-    Vec3 lo, hi;
-    cdr::workspace_box(p, lo, hi);
-    if ((P - lo).minCoeff() < 0.0 || (hi - P).minCoeff() < 0.0) return 0;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Vec3 c = P + chains[i].attach;
-    // Cheap necessary condition first: the tip is at most the straight length 2L + D from the guideway segment.
-    const double qs = std::clamp(c.dot(chains[i].u), p.q_min, p.q_max), reach = 2 * p.joint_length + p.tube_length;
-    if ((c - qs * chains[i].u).squaredNorm() > reach * reach) return 0;
-  }
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Vec3 c = P + chains[i].attach;
-    const int found = m.chain_roots(static_cast<int>(i), c, roots);
-    for (int r = 0; r < found; ++r) {
-      const auto& cr = roots[static_cast<std::size_t>(r)];
-      if (cr.q < p.q_min || cr.q > p.q_max || cr.theta > p.max_bending) continue;
-      const Eigen::Vector2d d = c.head<2>() - cr.q * chains[i].u.head<2>();
-      const double dn = d.norm();
-      w[i][static_cast<std::size_t>(n[i])] = dn > 1e-12 ? Eigen::Vector2d(cr.theta * d / dn) : Eigen::Vector2d::Zero();
-      q[i][static_cast<std::size_t>(n[i])] = cr.q;
-      ++n[i];
-    }
-    if (n[i] == 0) return 0;
-  }
-  if (!interference) return 1;
-  // Any combination of feasible roots (working modes) whose tubes keep clear, and, with the structural model,
-  // whose translators keep clear of each other and of the guideways, makes the cell feasible.
-  const bool structural = p.interference.structural;
-  for (int a = 0; a < n[0]; ++a)
-    for (int b = 0; b < n[1]; ++b)
-      for (int c = 0; c < n[2]; ++c) {
-        const std::array<int, 3> k{a, b, c};
-        std::array<cdr::TubeAxis, 3> ax;
-        for (std::size_t i = 0; i < 3; ++i)
-          ax[i] = cdr::tube_axis(p, chains[i], q[i][static_cast<std::size_t>(k[i])], w[i][static_cast<std::size_t>(k[i])]);
-        if (!(cdr::tube_clearance(p, ax[0], ax[1]) >= 0.0 && cdr::tube_clearance(p, ax[0], ax[2]) >= 0.0 &&
-              cdr::tube_clearance(p, ax[1], ax[2]) >= 0.0))
-          continue;
-        if (!structural) return 1;
-        const std::array<double, 3> qs{q[0][static_cast<std::size_t>(a)], q[1][static_cast<std::size_t>(b)],
-                                       q[2][static_cast<std::size_t>(c)]};
-        const std::array<cdr::Vec2, 3> ws{w[0][static_cast<std::size_t>(a)], w[1][static_cast<std::size_t>(b)],
-                                          w[2][static_cast<std::size_t>(c)]};
-        if (cdr::structural_interference(p, chains, qs, ws, P).kind == cdr::InterferenceKind::none) return 1;
-      }
-  return 2;
-}
-
 // The grid of a request: cells centred on multiples of the resolution over the robot's bounding box, so grids
 // of different extents agree cell by cell.
 void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, std::array<int, 3>& cells) {
@@ -135,12 +79,34 @@ void grid(const RobotModel& model, const WorkspaceRequest& req, Vec3& origin, st
   }
 }
 
+// Whether the CDR is its own mirror image in the XZ plane (y -> -y): every chain's guideway azimuth and
+// attachment negated is another chain's, at the same radius (the robot files' 0, 120, 240 deg layout is). Its
+// workspace is then mirror-symmetric too: the mirrored chains reach the mirrored cell with mirrored roots, and
+// the interference checks are distances, which a mirror keeps. (Floating point may round a cell exactly on a
+// limit differently on the two sides; the tests compare the volumes with the reference's.)
+bool mirror_symmetric(const CdrParams& p) {
+  constexpr double kTwoPi = 6.28318530717958647692;
+  auto same_angle = [&](double a, double b) {
+    const double d = std::remainder(a - b, kTwoPi);
+    return std::abs(d) < 1e-12;
+  };
+  for (std::size_t i = 0; i < 3; ++i) {
+    bool found = false;
+    for (std::size_t j = 0; j < 3 && !found; ++j)
+      found = same_angle(p.azimuth[j], -p.azimuth[i]) &&
+              (p.attach_radius[i] == 0.0 || same_angle(p.attach_angle[j], -p.attach_angle[i])) &&
+              p.attach_radius[j] == p.attach_radius[i];
+    if (!found) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool cdr_position_feasible(const RobotModel& model, const Vec3& position, bool interference) {
   const auto* m = dynamic_cast<const CdrModel*>(&model);
   if (!m || !position.allFinite()) return false;
-  return cdr_cell(*m, cdr::chains(m->description().cdr()), position, interference) == 1;
+  return cdr::cell_reference(*m, cdr::chains(m->description().cdr()), position, interference) == cdr::Cell::inside;
 }
 
 std::uint64_t workspace_cells(const RobotModel& model, const WorkspaceRequest& request) {
@@ -181,22 +147,38 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> rows_done{0};
   const int threads = req.threads;
-  std::vector<std::size_t> rejected(static_cast<std::size_t>(threads), 0);
+  std::vector<std::uint32_t> rejected(rows, 0);  // per row
   const auto* cdr_model = dynamic_cast<const CdrModel*>(&model);
   const auto chains = cdr ? cdr::chains(model.description().cdr()) : std::array<cdr::Chain, 3>{};
+  std::vector<cdr::CellClassifier> classifier;  // one per thread (it holds the current height's slider positions)
+  if (cdr)
+    for (int t = 0; t < threads; ++t) classifier.emplace_back(*cdr_model, out.interference);
+  // The fast method on a robot that is its own mirror image in the XZ plane: the row at -y is the row at y.
+  const int ny = out.cells[1], y0 = static_cast<int>(std::lround(out.origin.y() / res));
+  const bool mirror = cdr && !req.reference && mirror_symmetric(model.description().cdr());
+  auto mirrored_from = [&](int iy) {  // the row index this row copies, or -1
+    const int from = -2 * y0 - iy;
+    return mirror && y0 + iy < 0 && from >= 0 && from < ny ? from : -1;
+  };
   auto work = [&](int t) {
     // Rows interleave across threads; each cell depends only on its centre, so results match any thread count.
     for (std::size_t row = static_cast<std::size_t>(t); row < rows && !stop.load(std::memory_order_relaxed);
          row += static_cast<std::size_t>(threads)) {
       const int iy = static_cast<int>(row % static_cast<std::size_t>(out.cells[1]));
       const int iz = static_cast<int>(row / static_cast<std::size_t>(out.cells[1]));
+      if (mirrored_from(iy) >= 0) {  // filled in after the others
+        rows_done.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
       std::uint8_t* cells = &out.inside[row * nx];
+      if (cdr && !req.reference) classifier[static_cast<std::size_t>(t)].set_height(out.centre(0, iy, iz).z());
       for (std::size_t ix = 0; ix < nx; ++ix) {
         const Vec3 c = out.centre(static_cast<int>(ix), iy, iz);
         if (cdr) {
-          const int v = cdr_cell(*cdr_model, chains, c, out.interference);
-          cells[ix] = v == 1;
-          rejected[static_cast<std::size_t>(t)] += v == 2;
+          const cdr::Cell v = req.reference ? cdr::cell_reference(*cdr_model, chains, c, out.interference)
+                                            : classifier[static_cast<std::size_t>(t)](c);
+          cells[ix] = v == cdr::Cell::inside;
+          rejected[row] += v == cdr::Cell::interferes;
         } else {
           cells[ix] = model.ik(IkRequest{Vec3(c.x(), c.y(), req.phi), std::nullopt}).status == Status::ok;
         }
@@ -229,8 +211,15 @@ WorkspaceResult analyse_workspace(const RobotModel& model, const WorkspaceReques
     return out;
   }
   report();
+  for (std::size_t row = 0; row < rows; ++row) {
+    const int from = mirrored_from(static_cast<int>(row % static_cast<std::size_t>(ny)));
+    if (from < 0) continue;
+    const std::size_t src = row - row % static_cast<std::size_t>(ny) + static_cast<std::size_t>(from);
+    std::copy_n(&out.inside[src * nx], nx, &out.inside[row * nx]);
+    rejected[row] = rejected[src];
+  }
   for (std::uint8_t v : out.inside) out.count += v;
-  for (std::size_t r : rejected) out.rejected_by_interference += r;
+  for (std::uint32_t r : rejected) out.rejected_by_interference += r;
   out.measure = static_cast<double>(out.count) * res * res * (cdr ? res : 1.0);
   out.status = Status::ok;
   return out;
