@@ -4,7 +4,8 @@
 # package the project needs), then a configure and a build of one target per dependency family: the CLI with the
 # local solvers module (Fast DDS, Ipopt/MUMPS, Ceres, CLI11, nlohmann-json), contimod (spdlog), a test (GoogleTest)
 # and a benchmark (Google Benchmark), the gateway (cpp-httplib) and the Cyclone DDS client (idlc); the test tools
-# promtool, chromium, node and npm must be on the path. With --full: the README's whole test command instead (an hour on 2 cores).
+# promtool, chromium, node, npm, help2man, curl, python3 and fast-discovery-server must be on the path, and one
+# planar design by alpha shapes (CGAL) is run. With --full: the README's whole test command instead (an hour on 2 cores).
 # Proves that a dependency an issue adds is installed by the set-up, not only present on this machine.
 #
 #   tests/deploy/fresh_setup.sh [--full]       (root; podman, buildah, runc, debootstrap are installed if missing)
@@ -43,7 +44,9 @@ else
     cmake --build build -j2 --target contimo contimod contimo_calibration_tests contimo_bench contimo-gateway \
       contimo-cyclone -- --no-print-directory |
       grep -E "error:|Built target (contimo|contimod|contimo_calibration_tests|contimo_bench|contimo_local_solvers|contimo-gateway|contimo-cyclone)$" &&
-    command -v promtool chromium node npm &&
+    command -v promtool chromium node npm help2man curl python3 fast-discovery-server &&
+    build/clients/contimo/contimo --local design --robot planar --sweep r_base=0.285:0.285:0.005 --method alpha |
+      tail -1 &&
     build/clients/contimo/contimo --local ik --robot cdr --position 0.3,0,-0.1 --constrained always | tail -1 &&
     build/tests/calibration/contimo_calibration_tests --gtest_brief=1 | tail -2'
 fi
