@@ -63,20 +63,24 @@ double CdrModel::chain_residual(const Vec3& c, const Chain& ch, double theta, do
   return d.squaredNorm() - r.rho * r.rho;
 }
 
-int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations,
-                          Search search, double q_seed) const {
-  const Chain& ch = chains_[static_cast<std::size_t>(i)];
-  const Eigen::Vector2d uxy = ch.u.head<2>();
-  // Grid values are arithmetic only (h and rho^2 precomputed), computed in one vectorisable pass:
+void CdrModel::grid_values(const Vec3& c, const Chain& ch, int cells, std::array<double, kGrid + 1>& values) const {
+  // Arithmetic only (h and rho^2 precomputed), in one vectorisable pass:
   // F_k = |c_xy - q_k u_xy|^2 - rho_k^2 with q_k = (c_z + h_k) / sin(alpha).
+  const Eigen::Vector2d uxy = ch.u.head<2>();
   const double c2 = c.head<2>().squaredNorm(), cu = -2.0 * c.head<2>().dot(uxy), u2 = uxy.squaredNorm();
-  // Within the bending limit (plus a cell, so a root just past it is seen) the scan is about half as long.
-  const int cells = search == Search::bending_range ? std::min(kGrid, bending_cells_) : kGrid;
-  std::array<double, kGrid + 1> values;
   for (std::size_t k = 0; k <= static_cast<std::size_t>(cells); ++k) {
     const double q = (c.z() + grid_h_[k]) * ch.inv_sin_alpha;
     values[k] = c2 + q * (cu + q * u2) - grid_rho2_[k];
   }
+}
+
+int CdrModel::chain_roots(int i, const Vec3& c, std::array<ChainRoot, kMaxRoots>& roots, int* iterations,
+                          Search search, double q_seed) const {
+  const Chain& ch = chains_[static_cast<std::size_t>(i)];
+  // Within the bending limit (plus a cell, so a root just past it is seen) the scan is about half as long.
+  const int cells = search == Search::bending_range ? std::min(kGrid, bending_cells_) : kGrid;
+  std::array<double, kGrid + 1> values;
+  grid_values(c, ch, cells, values);
   auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
   auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
   std::array<double, kMaxRoots> thetas;
@@ -101,14 +105,9 @@ int CdrModel::chain_roots_between(int i, const Vec3& c, double theta_lo, double 
                                   std::array<ChainRoot, kMaxRoots>& roots) const {
   // chain_roots' bending_range scan, step for step (the same grid values and brackets), refining fewer roots.
   const Chain& ch = chains_[static_cast<std::size_t>(i)];
-  const Eigen::Vector2d uxy = ch.u.head<2>();
-  const double c2 = c.head<2>().squaredNorm(), cu = -2.0 * c.head<2>().dot(uxy), u2 = uxy.squaredNorm();
   const int cells = std::min(kGrid, bending_cells_);
   std::array<double, kGrid + 1> values;
-  for (std::size_t k = 0; k <= static_cast<std::size_t>(cells); ++k) {
-    const double q = (c.z() + grid_h_[k]) * ch.inv_sin_alpha;
-    values[k] = c2 + q * (cu + q * u2) - grid_rho2_[k];
-  }
+  grid_values(c, ch, cells, values);
   auto grid_f = [&](int k) { return values[static_cast<std::size_t>(k)]; };
   auto f = [&](double t, double* df) { return chain_residual(c, ch, t, df); };
   auto wanted = [&](double lo, double hi) { return hi >= theta_lo && lo <= theta_hi; };

@@ -55,6 +55,8 @@ class CdrModel final : public RobotModel {
   };
   // F(theta) of chain i: zero where the slider line meets the chain's reach curve.
   double chain_residual(const Vec3& c, const Chain& ch, double theta, double* derivative) const;
+  // F at the bracketing grid's points 0..cells (chain_roots and chain_roots_between scan the same values).
+  void grid_values(const Vec3& c, const Chain& ch, int cells, std::array<double, kGrid + 1>& values) const;
   // Bending vector w = theta e(delta) of a chain whose tip displacement is d, from the precomputed grid.
   Eigen::Vector2d bending_vector_guess(const Vec3& d) const;
   bool newton_fk(const std::array<Vec3, 3>& base, std::array<Eigen::Vector2d, 3>& w, int& iterations,
