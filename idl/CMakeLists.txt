@@ -37,7 +37,7 @@ if(NOT TARGET contimo_workspace OR NOT TARGET contimo::kinetostatic OR NOT TARGE
 endif()
 add_library(contimo_wire STATIC wire/wire.cpp wire/qos.cpp wire/profile.cpp wire/constrained_wire.cpp wire/job_wire.cpp
                         wire/participant.cpp wire/plan_wire.cpp wire/kinetostatic_wire.cpp wire/enum_mirrors.cpp
-                        wire/calibration_wire.cpp wire/ros2_wire.cpp)
+                        wire/calibration_wire.cpp wire/design_wire.cpp wire/ros2_wire.cpp)
 add_library(contimo::wire ALIAS contimo_wire)
 target_include_directories(contimo_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/wire/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(contimo_wire PUBLIC contimo::idl contimo::solver contimo::workspace contimo::trajectory fastrtps

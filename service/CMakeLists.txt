@@ -7,10 +7,13 @@ add_library(contimo_service_core STATIC
   core/handlers/handler_table.cpp core/handlers/ping.cpp core/handlers/describe.cpp core/handlers/kinematics.cpp
   core/handlers/kinetostatic.cpp core/handlers/constrained.cpp core/handlers/plan.cpp core/handlers/jobs.cpp
   core/handlers/evaluate.cpp
-  core/jobs/make_job.cpp core/jobs/workspace_job.cpp core/jobs/calibrate_job.cpp core/jobs/backlash_job.cpp)
+  core/jobs/make_job.cpp core/jobs/workspace_job.cpp core/jobs/calibrate_job.cpp core/jobs/backlash_job.cpp
+  core/jobs/design_job.cpp)
 target_include_directories(contimo_service_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
-# contimo::calibration: Ceres and the accuracy figures, no Ipopt.
+# contimo::calibration: Ceres and the accuracy figures, no Ipopt. contimo::planar_alpha: the design job's
+# alpha-shape method (CGAL).
 target_link_libraries(contimo_service_core PUBLIC contimo::wire contimo::ipopt_pool contimo::workspace contimo::calibration
+                                           contimo::planar_alpha
                                            PRIVATE nlohmann_json::nlohmann_json)
 contimo_target_options(contimo_service_core)
 

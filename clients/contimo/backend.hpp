@@ -1,13 +1,16 @@
 #pragma once
 // Where `contimo` sends its requests: the in-process solver (--local) or the daemon.
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <atomic>
 
 #include "contimo/constrained_ik.hpp"
+#include "contimo/design_study.hpp"
 #include "contimo/robot_description.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo/trajectory.hpp"
@@ -41,6 +44,21 @@ class Backend {
   virtual WorkspaceResult workspace(const std::string& /*robot*/, const WorkspaceRequest& /*request*/,
                                     const WorkspaceProgressFn& /*progress*/, const std::atomic<bool>* /*cancel*/) {
     throw std::runtime_error("workspace analysis needs the daemon or --local");
+  }
+  //! Where a daemon design study ran: each slice's instance ("" when one daemon took it all) and design count.
+  struct DesignSlices {
+    std::vector<std::string> instances;
+    std::vector<std::size_t> designs;
+  };
+  //! A design study as daemon jobs, spread over every daemon instance serving; `cancel` (SIGINT) cancels every
+  //! slice. `request.measure` and `threads` do not travel: `alpha_shapes` picks the planar paper's method (disk
+  //! radius `alpha` [m]). Throws std::runtime_error when a slice is refused or fails; a cancelled study is
+  //! returned with status cancelled.
+  virtual DesignStudyResult design(const std::string& /*robot*/, const DesignStudyRequest& /*request*/,
+                                   bool /*alpha_shapes*/, double /*alpha*/,
+                                   const std::function<void(double, double)>& /*progress*/,
+                                   const std::atomic<bool>* /*cancel*/, DesignSlices* /*slices*/) {
+    throw std::runtime_error("design runs in this process: add --local");
   }
 };
 

@@ -195,7 +195,8 @@ std::vector<std::string> write_pictures(const DesignStudyResult& r, const std::s
 CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
   auto* d = app.add_subcommand(
       "design",
-      "Design study (this process, --local): the workspace of every design of a parameter sweep and the optimum.\n"
+      "Design study: the workspace of every design of a parameter sweep and the optimum. A daemon job (progress,\n"
+      "Ctrl-C cancels), cut into one slice per daemon instance when several serve; --local runs it here.\n"
       "  cdr:    --sweep alpha=45:85:1 (degrees) --sweep L=0.040:0.080:0.001 (m)   (CDR paper §2.2, Fig. 4)\n"
       "  planar: --sweep r_base=0.20:0.35:0.005 (m) [--phi P]                      (planar paper §II-C, Fig. 4)\n"
       "Other parameters come from the robot file; the CDR keeps the file's d_op,min = q_min cos(alpha), the slider\n"
@@ -217,7 +218,7 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
       ->check(CLI::IsMember({"tube", "translator"}))->capture_default_str();
   d->add_option("--csv", o.csv, "Write the table of designs here");
   d->add_option("--svg-dir", o.svg_dir, "Write the pictures into this directory (it must exist)");
-  d->add_option("--threads", o.threads, "Designs evaluated at once")->check(CLI::Range(1, 64))->capture_default_str();
+  d->add_option("--threads", o.threads, "--local: designs evaluated at once (a daemon uses its --job-threads)")->check(CLI::Range(1, 64))->capture_default_str();
   d->add_option("--method", o.method,
                 "Planar: the workspace by grid cells (IK per cell), or by the planar paper's method: leg point clouds\n"
                 "from 1-degree joint grids, alpha shapes (CGAL) and their intersection")
@@ -229,13 +230,7 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
 }
 
 int run_design(Backend& backend, const std::string& robot, const DesignOptions& o, bool json, bool local) {
-  if (!local) throw std::runtime_error("design runs in this process: add --local");
-  RobotDescription base = backend.describe(robot);
-  if (base.type == RobotType::cdr) {
-    CdrInterference& in = std::get<CdrParams>(base.params).interference;
-    if (!o.structural.empty()) in.structural = o.structural == "on";
-    if (!o.box.empty()) in.workspace_box = o.box == "on";
-  }
+  const RobotDescription base = backend.describe(robot);
   DesignStudyRequest req;
   for (const std::string& s : o.sweeps) req.sweeps.push_back(parse_sweep(s));
   req.resolution = o.resolution.value_or(base.type == RobotType::cdr ? 0.01 : 0.002);
@@ -243,18 +238,25 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
   req.interference = o.interference == "on";
   req.hold = o.hold == "tube" ? CdrHold::tube_length : CdrHold::translator_length;
   req.threads = o.threads;
+  if (!o.structural.empty()) req.structural = o.structural == "on";
+  if (!o.box.empty()) req.workspace_box = o.box == "on";
   const bool alpha = o.method == "alpha";
   if (alpha && base.type != RobotType::planar) throw std::runtime_error("design: --method alpha is for the planar robot");
-  if (alpha) {
+  if (alpha && local) {
     AlphaWorkspaceRequest a;
     a.phi = o.phi;
     a.alpha = o.alpha;
     req.measure = alpha_shape_measure(a);
   }
   std::atomic<bool>& stop = stop_requested();
-  const DesignStudyResult r = run_design_study(base, req, &stop, [](std::size_t done, std::size_t total, double t) {
-    progress_line(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, t);
-  });
+  auto bar = [](double fraction, double elapsed_s) { progress_line(fraction, elapsed_s); };
+  Backend::DesignSlices slices;
+  const DesignStudyResult r =
+      local ? run_design_study(base, req, &stop,
+                               [&](std::size_t done, std::size_t total, double t) {
+                                 bar(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, t);
+                               })
+            : backend.design(robot, req, alpha, o.alpha, bar, &stop, &slices);
   progress_line(1.0, r.elapsed_s);
   end_progress_line();
   if (r.status == Status::cancelled) {
@@ -266,8 +268,9 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
     if (d.status != Status::ok) throw std::runtime_error("design: a design failed: " + d.message);
 
   const bool cdr = base.type == RobotType::cdr;
-  const CdrInterference none;
-  const CdrInterference& in = cdr ? base.cdr().interference : none;
+  CdrInterference in = cdr ? base.cdr().interference : CdrInterference{};
+  in.structural = req.structural.value_or(in.structural);
+  in.workspace_box = req.workspace_box.value_or(in.workspace_box);
   std::ostringstream note;
   note << base.name << ", " << r.designs.size() << " designs, ";
   if (alpha) note << "alpha shapes (radius " << o.alpha * 1e3 << " mm, 1 deg joint grids)";
@@ -299,10 +302,21 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
     j["optimum"] = r.optimum >= 0 ? design_json(r, r.designs[static_cast<std::size_t>(r.optimum)]) : nlohmann::json();
     if (!o.csv.empty()) j["csv"] = o.csv;
     if (!pictures.empty()) j["svg"] = pictures;
+    if (!local) {  // where the daemon jobs ran: one slice per instance
+      j["slices"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < slices.instances.size(); ++k)
+        j["slices"].push_back({{"instance", slices.instances[k]}, {"designs", slices.designs[k]}});
+    }
     std::cout << j.dump() << std::endl;
     return 0;
   }
   std::printf("%s: %zu designs in %.1f s\n", note.str().c_str(), r.designs.size(), r.elapsed_s);
+  if (slices.instances.size() > 1) {
+    std::printf("spread over %zu daemons:", slices.instances.size());
+    for (std::size_t k = 0; k < slices.instances.size(); ++k)
+      std::printf("%s %s (%zu designs)", k ? "," : "", slices.instances[k].c_str(), slices.designs[k]);
+    std::printf("\n");
+  }
   if (r.optimum >= 0) {
     const DesignPoint& b = r.designs[static_cast<std::size_t>(r.optimum)];
     std::printf("optimum:");

@@ -5,8 +5,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <thread>
 
 #include "contimo_client/client.hpp"
+#include "contimo_client/design.hpp"
 #include "contimo_wire/wire.hpp"
 #include "contimo_cli/status_json.hpp"
 #include "contimo_cli/dds_errors.hpp"
@@ -20,7 +22,7 @@ client::Millis millis(double s) { return client::Millis(static_cast<int64_t>(s *
 
 class DdsBackend final : public Backend {
  public:
-  explicit DdsBackend(const DdsOptions& o) : client_(client_options(o)) {
+  explicit DdsBackend(const DdsOptions& o) : client_(client_options(o)), spreading_(o.instance.empty() && o.spread != "unaddressed") {
     call_.timeout = millis(o.timeout_s);
     call_.warm_start = false;  // answers as --local gives them (no daemon-side seed)
   }
@@ -54,6 +56,43 @@ class DdsBackend final : public Backend {
     w.message = std::string("the daemon's job ") + (job.state ? wire::to_string(*job.state) : "unknown") +
                 (job.message.empty() ? "" : ": " + job.message);
     return w;
+  }
+
+  DesignStudyResult design(const std::string& robot, const DesignStudyRequest& request, bool alpha_shapes,
+                           double alpha, const std::function<void(double, double)>& progress,
+                           const std::atomic<bool>* cancel, DesignSlices* slices) override {
+    if (spreading_) {
+      // Every instance on the status topic (each publishes once a second) takes a slice: wait until each serves,
+      // so that the study is not cut into fewer slices than there are daemons just because one answered first.
+      // The first status sample, then a status period more (1 s, and a little) for the others to arrive.
+      std::size_t seen = client_.status(call_.timeout).size();
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1200);
+      while (seen > 0 && std::chrono::steady_clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        seen = std::max(seen, client_.status(client::Millis(0)).size());
+      }
+      client_.wait_for_instances(std::max<std::size_t>(seen, 1), call_.timeout);
+    }
+    wire::DesignGoal goal{request, alpha_shapes, alpha};
+    goal.study.measure = nullptr;
+    client::DesignOutcome job = client::run_design_job(client_, robot, goal, progress, cancel, call_);
+    if (slices) *slices = {job.instances, job.designs};
+    if (job.code != Code::ok) {
+      if (job.code == Code::invalid_request) throw std::runtime_error(strip_op(job.message, "job_start"));
+      client::Result failed;
+      failed.code = job.code;
+      failed.message = job.message;
+      throw service_failure(failed);
+    }
+    if (job.state == client::JobState::completed && job.study) return std::move(*job.study);
+    if (job.state == client::JobState::cancelled) {
+      DesignStudyResult r;
+      r.status = Status::cancelled;
+      r.message = job.message.empty() ? "cancelled" : job.message;
+      return r;
+    }
+    throw std::runtime_error(std::string("the daemon's design job ") + (job.state ? wire::to_string(*job.state) : "unknown") +
+                             (job.message.empty() ? "" : ": " + job.message));
   }
 
   RobotDescription describe(const std::string& robot) override {
@@ -97,6 +136,7 @@ class DdsBackend final : public Backend {
   }
 
   client::Client client_;
+  const bool spreading_;  // no --instance and not unaddressed: a design study is cut into one slice per daemon
   client::CallOptions call_;
 };
 

@@ -3,65 +3,20 @@
 // a peer's JSON must not reach the solver with a NaN, a 10^9-cell grid or a 2^31 step count.
 #include "contimo_wire/calibration_wire.hpp"
 #include "contimo_wire/calibration_validate.hpp"
+#include "contimo_wire/design_wire.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "contimo_wire/wire.hpp"
+#include "json_fields.hpp"
 
 namespace contimo::wire {
 static_assert(max_goal_length == max_motion_spec_length, "a goal is a motion_spec");
 namespace {
 
 using nlohmann::json;
-
-// Parses an object; nullopt with `error` set otherwise. The JSON library's own message names the position.
-std::optional<json> object_of(const std::string& text, const char* what, std::string& error) {
-  json j = json::parse(text, nullptr, false);  // no exceptions: a malformed text is discarded
-  if (j.is_discarded()) {
-    error = std::string(what) + ": the goal is not valid JSON";
-    return std::nullopt;
-  }
-  if (!j.is_object()) {
-    error = std::string(what) + ": the goal must be a JSON object";
-    return std::nullopt;
-  }
-  return j;
-}
-
-std::optional<std::string> unknown_keys(const json& j, const char* what, std::initializer_list<const char*> known) {
-  for (const auto& [key, value] : j.items()) {
-    bool ok = false;
-    for (const char* k : known) ok = ok || key == k;
-    if (!ok) return std::string(what) + ": unknown key '" + key.substr(0, 64) + "'";
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> number(const json& j, const char* key, const char* what, double lo, double hi, double& out) {
-  if (!j.contains(key)) return std::nullopt;
-  const json& v = j.at(key);
-  if (!v.is_number()) return std::string(what) + ": '" + key + "' must be a number";
-  const double x = v.get<double>();
-  if (!std::isfinite(x) || x < lo || x > hi)
-    return std::string(what) + ": '" + key + "' = " + std::to_string(x) + " is outside [" + std::to_string(lo) +
-           ", " + std::to_string(hi) + "]";
-  out = x;
-  return std::nullopt;
-}
-
-std::optional<std::string> text(const json& j, const char* key, const char* what, bool required, std::size_t max,
-                                std::string& out) {
-  if (!j.contains(key)) {
-    if (required) return std::string(what) + ": '" + key + "' is missing";
-    return std::nullopt;
-  }
-  if (!j.at(key).is_string()) return std::string(what) + ": '" + key + "' must be a string";
-  out = j.at(key).get<std::string>();
-  if (out.size() > max) return std::string(what) + ": '" + key + "' is longer than " + std::to_string(max) + " bytes";
-  if (required && out.empty()) return std::string(what) + ": '" + key + "' is empty";
-  return std::nullopt;
-}
+using namespace json_fields;
 
 // The CSV rides in the motion spec: "measurements" and "source" as calibrate and evaluate share them.
 std::optional<std::string> data_keys(const json& j, const char* what, std::string& csv, std::string& source) {
@@ -173,6 +128,7 @@ std::optional<std::string> validate_json_goal(const contimo_msgs::Request& r) {
   const int32_t kind = r.job()[0].kind();
   if (auto e = spec_size(r, "job_start")) return e;
   if (kind == contimo_msgs::JOB_CALIBRATE) return parse_calibrate_goal(r.motion_spec());
+  if (kind == contimo_msgs::JOB_DESIGN) return parse_design_goal(r.motion_spec());  // design_wire.cpp
   return parse_backlash_goal(r.motion_spec());
 }
 

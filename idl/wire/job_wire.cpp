@@ -10,10 +10,12 @@ namespace contimo::wire {
 std::optional<std::string> validate_job_goal(const contimo_msgs::Request& r) {
   if (r.job().empty()) return "job_start: the job goal is missing";
   const contimo_msgs::JobGoal& g = r.job()[0];
-  if (g.kind() == contimo_msgs::JOB_CALIBRATE || g.kind() == contimo_msgs::JOB_BACKLASH)
+  if (g.kind() == contimo_msgs::JOB_CALIBRATE || g.kind() == contimo_msgs::JOB_BACKLASH ||
+      g.kind() == contimo_msgs::JOB_DESIGN)
     return validate_json_goal(r);  // calibration_wire.cpp: the goal is JSON in motion_spec
   if (g.kind() != contimo_msgs::JOB_WORKSPACE)
-    return "job_start: unknown job kind " + std::to_string(g.kind()) + " (0: workspace, 1: calibrate, 2: backlash)";
+    return "job_start: unknown job kind " + std::to_string(g.kind()) +
+           " (0: workspace, 1: calibrate, 2: backlash, 3: design)";
   if (!std::isfinite(g.resolution()) || !std::isfinite(g.phi()))
     return "job_start: resolution and phi must be finite";
   if (g.resolution() != 0.0 &&

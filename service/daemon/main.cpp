@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.set_config("--config", "", "Configuration file (TOML or INI; keys are the long option names)");
   contimo::service::DaemonConfig c;
   std::string log_level = "info", log_format = "text";
-  double deadline_ms = 1000, idle_s = 300, test_delay_us = 0, job_ttl_s = 600;
+  double deadline_ms = 1000, idle_s = 300, test_delay_us = 0, job_ttl_s = 600, job_max_s = 1800;
   int stats_s = 10;
   app.add_option("--domain", c.domain, "DDS domain id (default: $CONTIMO_DOMAIN, else $ROS_DOMAIN_ID)")
       ->capture_default_str()->check(CLI::Range(0, 232))->envname(contimo::environment::domain_variable());
@@ -86,10 +86,12 @@ int main(int argc, char** argv) {
   app.add_option("--constrained-queue", c.engine.constrained_queue_capacity,
                  "Constrained requests waiting for a worker; beyond it: overloaded")
       ->capture_default_str()->check(CLI::Range(1, 100000));
-  app.add_option("--max-jobs", c.engine.jobs.max_running, "Workspace jobs running at once; more: overloaded")
+  app.add_option("--max-jobs", c.engine.jobs.max_running, "Jobs (workspace, calibrate, backlash, design) running at once; more: overloaded")
       ->capture_default_str()->check(CLI::Range(1, 64));
-  app.add_option("--job-threads", c.engine.jobs.threads, "Grid threads per workspace job")
+  app.add_option("--job-threads", c.engine.jobs.threads, "Threads per job: a workspace job's grid rows, a design job's designs")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--job-max-s", job_max_s, "A job running longer than this fails [s] (a full CDR design study on one thread: ~200 s)")
+      ->capture_default_str()->check(CLI::Range(1.0, 86400.0));
   app.add_option("--job-ttl-s", job_ttl_s, "Keep a finished job's result this long [s]")
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--jobs-kept", c.engine.jobs.max_kept, "Finished job results kept at most")
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
   c.engine.test_solve_delay = std::chrono::microseconds(static_cast<int64_t>(test_delay_us));
   c.stats_log_period = std::chrono::seconds(stats_s);
   c.engine.jobs.ttl = std::chrono::milliseconds(static_cast<int64_t>(job_ttl_s * 1000.0));
+  c.engine.jobs.max_duration = std::chrono::milliseconds(static_cast<int64_t>(job_max_s * 1000.0));
 
   // Signals are taken synchronously by this thread; every other thread (DDS, workers) inherits the mask.
   sigset_t signals;

@@ -580,7 +580,8 @@ struct Client::Impl final : fdds::DataReaderListener {
     p.probe_epoch_seen = inst->match_epoch.load();
     p.reader_epoch_seen = reader_epoch.load();
     std::future<Result> f = p.promise.get_future();
-    if (!probe && resendable(request.op()) && spreading()) p.request = request;
+    // A call to a named instance (CallOptions::instance) stays there: it is never kept for failover.
+    if (!probe && resendable(request.op()) && spreading() && o.instance.empty()) p.request = request;
     if (!write_to(p, request, inst)) {
       if (probe) inst->probing = false;
       p.promise.set_value(immediate(Code::invalid_request, "the request could not be serialised or written"));
@@ -593,13 +594,17 @@ struct Client::Impl final : fdds::DataReaderListener {
 
   //! The instance a call goes to: a job's own for its result and cancel, else the policy's; waits for one to
   //! serve until the deadline (under `lock`).
-  Instance* pick(const contimo_msgs::Request& request, Clock::time_point deadline, std::unique_lock<std::mutex>& lock,
-                 std::string& why) {
+  Instance* pick(const contimo_msgs::Request& request, const std::string& named, Clock::time_point deadline,
+                 std::unique_lock<std::mutex>& lock, std::string& why) {
     const bool job_call = request.op() == contimo_msgs::OP_JOB_RESULT || request.op() == contimo_msgs::OP_JOB_CANCEL;
     for (;;) {
       const auto now = Clock::now();
       const auto owner = job_call && spreading() ? job_owner.find(request.job_id()) : job_owner.end();
-      if (owner != job_owner.end()) {
+      if (!named.empty() && spreading()) {  // CallOptions::instance
+        const auto it = instances.find(named);
+        if (it != instances.end() && serving(*it->second, now)) return it->second.get();
+        why = "the contimod instance '" + named + "' is not serving";
+      } else if (owner != job_owner.end()) {
         if (serving(*owner->second, now)) return owner->second;
         if (owner->second->matched.load() == 0 && now - owner->second->next_probe > std::chrono::seconds(1)) {
           why = "the contimod instance that started the job (" + owner->second->id + ") is gone";
@@ -616,7 +621,7 @@ struct Client::Impl final : fdds::DataReaderListener {
   std::future<Result> call(contimo_msgs::Request request, const CallOptions& o) {
     std::unique_lock<std::mutex> lock(mutex);
     std::string why = "the contimod service was not found within the timeout";
-    Instance* inst = pick(request, Clock::now() + o.timeout, lock, why);
+    Instance* inst = pick(request, o.instance, Clock::now() + o.timeout, lock, why);
     if (!inst) {
       ++counters.lost;
       return client::ready(immediate(Code::timeout, why));

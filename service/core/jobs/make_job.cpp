@@ -8,6 +8,7 @@ PreparedJob make_job(const Work& work, const JobConfig& config) {
     case contimo_msgs::JOB_WORKSPACE: return make_workspace_job(work, config);
     case contimo_msgs::JOB_CALIBRATE: return make_calibrate_job(work, config);
     case contimo_msgs::JOB_BACKLASH: return make_backlash_job(work, config);
+    case contimo_msgs::JOB_DESIGN: return make_design_job(work, config);
   }
   return {nullptr, "job_start: unknown job kind"};  // wire::validate refuses it first
 }

@@ -108,6 +108,11 @@ std::vector<std::vector<double>> design_grid(const RobotDescription& base, const
 RobotDescription design_variant(const RobotDescription& base, const DesignStudyRequest& r,
                                 const std::vector<double>& values) {
   RobotDescription d = base;
+  if (d.type == RobotType::cdr) {
+    CdrInterference& in = std::get<CdrParams>(d.params).interference;
+    if (r.structural) in.structural = *r.structural;
+    if (r.workspace_box) in.workspace_box = *r.workspace_box;
+  }
   for (std::size_t k = 0; k < r.sweeps.size() && k < values.size(); ++k) {
     if (d.type == RobotType::cdr) set_cdr(std::get<CdrParams>(d.params), r.sweeps[k].name, values[k], r.hold);
     else set_planar(std::get<PlanarParams>(d.params), values[k]);
@@ -163,8 +168,19 @@ DesignStudyResult run_design_study(const RobotDescription& base, const DesignStu
     out.message = "resolution must be in [0.0001, 0.1] m, phi finite and threads in [1, 64]";
     return out;
   }
-  const auto grid = design_grid(base, r, out.message);
-  if (grid.empty()) return out;
+  if (r.slice_count < 1 || r.slice_index >= r.slice_count) {
+    out.message = "slice " + std::to_string(r.slice_index) + " of " + std::to_string(r.slice_count) + " does not exist";
+    return out;
+  }
+  const auto whole = design_grid(base, r, out.message);
+  if (whole.empty()) return out;
+  // This slice's designs; with one slice, all of them.
+  std::vector<std::size_t> index;
+  std::vector<std::vector<double>> grid;
+  for (std::size_t i = r.slice_index; i < whole.size(); i += r.slice_count) {
+    index.push_back(i);
+    grid.push_back(whole[i]);
+  }
   out.designs.resize(grid.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
@@ -172,6 +188,7 @@ DesignStudyResult run_design_study(const RobotDescription& base, const DesignStu
     // Designs are handed out one by one (their costs differ a lot), each written to its own slot.
     for (std::size_t i = next++; i < grid.size() && !stop.load(); i = next++) {
       out.designs[i] = evaluate_design(base, r, grid[i], &stop);
+      out.designs[i].index = index[i];
       ++done;
     }
   };
@@ -180,7 +197,7 @@ DesignStudyResult run_design_study(const RobotDescription& base, const DesignStu
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   auto last = Clock::now();
   std::size_t reported = static_cast<std::size_t>(-1);
-  while (done.load() < grid.size() && !stop.load()) {
+  while (done.load() < grid.size() && !stop.load()) {  // an empty slice (more slices than designs) skips this
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (cancel && cancel->load()) stop = true;
     if (progress && (done.load() != reported || Clock::now() - last >= std::chrono::milliseconds(250))) {
@@ -199,6 +216,47 @@ DesignStudyResult run_design_study(const RobotDescription& base, const DesignStu
     out.message = "cancelled after " + std::to_string(done.load()) + " of " + std::to_string(grid.size()) + " designs";
     out.designs.clear();
     return out;
+  }
+  out.optimum = design_optimum(out.designs);
+  out.status = Status::ok;
+  return out;
+}
+
+}  // namespace contimo
+
+namespace contimo {
+
+DesignStudyResult merge_design_slices(const std::vector<DesignStudyResult>& slices, std::size_t total) {
+  DesignStudyResult out;
+  out.status = Status::internal;
+  if (slices.empty()) {
+    out.message = "no slices to merge";
+    return out;
+  }
+  out.robot = slices.front().robot;
+  out.names = slices.front().names;
+  std::vector<const DesignPoint*> at(total, nullptr);
+  for (const DesignStudyResult& s : slices) {
+    if (s.status != Status::ok || s.robot != out.robot || s.names != out.names) {
+      out.message = "the slices are not of one completed study";
+      return out;
+    }
+    out.elapsed_s = std::max(out.elapsed_s, s.elapsed_s);
+    for (const DesignPoint& d : s.designs) {
+      if (d.index >= total || at[d.index] || d.values.size() != out.names.size()) {
+        out.message = "design " + std::to_string(d.index) + " is out of range, repeated or malformed";
+        return out;
+      }
+      at[d.index] = &d;
+    }
+  }
+  for (std::size_t i = 0; i < total; ++i) {
+    if (!at[i]) {
+      out.message = "design " + std::to_string(i) + " of " + std::to_string(total) + " is missing";
+      out.designs.clear();
+      return out;
+    }
+    out.designs.push_back(*at[i]);
   }
   out.optimum = design_optimum(out.designs);
   out.status = Status::ok;

@@ -65,6 +65,9 @@ struct CallOptions {
   bool warm_start = true;                //!< let the daemon seed from this client's last solution
   std::chrono::microseconds deadline{0};  //!< daemon-side budget; 0: the daemon's default
   MotionModel model = MotionModel::constant_curvature;  //!< the solver model (kinetostatic_* calls set their own)
+  //! Non-empty, on a spreading client: this call goes to that instance (one of instances()) and no other, not
+  //! even on failover; it waits for it to serve until the timeout. A study's slices go one to each daemon so.
+  std::string instance;
 };
 
 //! The whole reply of a call, opaque here: the decoders below read it (raw.hpp defines it, for tests and tools).

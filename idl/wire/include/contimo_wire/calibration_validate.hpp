@@ -8,7 +8,8 @@
 
 namespace contimo::wire {
 
-//! The checks of job_start's motion_spec for kinds that carry their goal there (calibrate, backlash).
+//! The checks of job_start's motion_spec for kinds that carry their goal there (calibrate, backlash,
+//! design).
 std::optional<std::string> validate_json_goal(const contimo_msgs::Request& r);
 //! The checks of an evaluate request.
 std::optional<std::string> validate_evaluate(const contimo_msgs::Request& r);

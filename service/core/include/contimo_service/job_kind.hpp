@@ -1,5 +1,5 @@
 #pragma once
-//! One kind of job (workspace, calibrate, backlash): its goal checked and prepared at job_start, its work on the
+//! One kind of job (workspace, calibrate, backlash, design): its goal checked and prepared at job_start, its work on the
 //! job's thread with progress and cancel, its result for job_result. The JobManager (jobs.hpp) keeps what every
 //! kind shares: ids, the owner-only cancel, orphan cancel, TTL, feedback, the running limit, the time limit.
 //! Adding a kind: a JOB_* constant in the IDL, its goal's check in idl/wire, one file in service/core/jobs/, one
@@ -42,5 +42,6 @@ PreparedJob make_job(const Work& work, const JobConfig& config);
 PreparedJob make_workspace_job(const Work& work, const JobConfig& config);
 PreparedJob make_calibrate_job(const Work& work, const JobConfig& config);
 PreparedJob make_backlash_job(const Work& work, const JobConfig& config);
+PreparedJob make_design_job(const Work& work, const JobConfig& config);
 
 }  // namespace contimo::service

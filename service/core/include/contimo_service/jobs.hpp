@@ -1,5 +1,5 @@
 #pragma once
-//! Long-running jobs (workspace analysis, calibration, backlash map: one JobKind each, job_kind.hpp) with the
+//! Long-running jobs (workspace analysis, calibration, backlash map, design study: one JobKind each, job_kind.hpp) with the
 //! goal/feedback/result/cancel pattern. Each running job has
 //! its own thread; at most `max_running` run at once (more: overloaded). Progress goes to the client as
 //! OP_JOB_FEEDBACK replies on the start request's route; finished results are kept for `ttl`, at most
@@ -30,9 +30,9 @@ struct JobConfig {
   std::size_t max_kept = 32;                  //!< finished jobs kept for collection; the oldest go first
   std::chrono::milliseconds ttl{std::chrono::minutes(10)};  //!< a finished job's result is kept this long
   std::chrono::milliseconds feedback_period{std::chrono::milliseconds(250)};  //!< at most this often
-  std::chrono::milliseconds max_duration{std::chrono::minutes(5)};  //!< a job running longer fails
+  std::chrono::milliseconds max_duration{std::chrono::minutes(30)};  //!< a job running longer fails (--job-max-s)
   std::uint64_t max_cells = 20'000'000;       //!< grid cells of one workspace job (~1 byte each while running)
-  int threads = 1;                            //!< grid threads per job (the solver threads keep the rest)
+  int threads = 1;                            //!< threads per job: grid rows, or designs (the solver threads keep the rest)
 };
 
 class JobManager {

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,9 +42,17 @@ struct DesignStudyRequest {
   CdrHold hold = CdrHold::tube_length;
   int threads = 1;                  //!< designs evaluated in parallel (results do not depend on it)
   DesignMeasureFn measure;          //!< empty: the workspace grid at `resolution`
+  //! CDR: set the robot file's structural-interference and Omega_initial switches for every design; empty:
+  //! the file's.
+  std::optional<bool> structural, workspace_box;
+  //! Evaluate only the designs whose index i (in design_grid's order) has i % slice_count == slice_index: one
+  //! slice per daemon when a study is spread over several (merge_design_slices joins them). Interleaved, not
+  //! contiguous, so each slice gets its share of the cheap and the costly corners of the sweep.
+  std::size_t slice_index = 0, slice_count = 1;
 };
 
 struct DesignPoint {
+  std::size_t index = 0;       //!< position in design_grid's order (a slice's designs keep the whole study's)
   std::vector<double> values;  //!< the swept parameters, in the request's order
   double measure = 0.0;        //!< CDR volume [m^3]; planar area [m^2]
   std::size_t cells = 0, rejected_by_interference = 0;
@@ -57,8 +66,8 @@ struct DesignStudyResult {
   std::string message;
   RobotType robot = RobotType::cdr;
   std::vector<std::string> names;  //!< swept parameter names
-  std::vector<DesignPoint> designs;
-  int optimum = -1;                //!< index of the largest measure (the first of equal ones), -1 if none
+  std::vector<DesignPoint> designs;  //!< in index order (a slice: only its own)
+  int optimum = -1;                //!< position in `designs` of the largest measure (the first of equal ones), -1 if none
   double elapsed_s = 0.0;
 };
 
@@ -80,5 +89,10 @@ DesignStudyResult run_design_study(const RobotDescription& base, const DesignStu
 
 //! The index of the largest measure among completed designs, -1 if none.
 int design_optimum(const std::vector<DesignPoint>& designs);
+
+//! The whole study from its completed slices (each with status ok): every design once, in index order, the
+//! optimum recomputed, elapsed the longest slice's. `total` is the study's design count. A gap or a repeat, a
+//! slice of another robot or other parameters: status internal with the reason.
+DesignStudyResult merge_design_slices(const std::vector<DesignStudyResult>& slices, std::size_t total);
 
 }  // namespace contimo
