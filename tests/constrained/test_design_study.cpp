@@ -126,5 +126,61 @@ TEST(DesignStudy, CancelStopsTheStudy) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
+// A study cut into slices (one per daemon, when spread) and merged is the study: the same designs in the same
+// order, bit for bit, and the same optimum; a slice of more slices than designs is empty; a gap or a repeat is
+// caught by the merge.
+TEST(DesignStudy, SlicesMergeIntoTheWholeStudy) {
+  DesignStudyRequest r = cdr_request(0.02);
+  const RobotDescription base = file("cdr");
+  const DesignStudyResult whole = run_design_study(base, r);
+  ASSERT_EQ(whole.status, Status::ok) << whole.message;
+  for (std::size_t count : {1u, 2u, 4u, 12u}) {
+    std::vector<DesignStudyResult> slices;
+    for (std::size_t k = 0; k < count; ++k) {
+      r.slice_index = k;
+      r.slice_count = count;
+      slices.push_back(run_design_study(base, r));
+      ASSERT_EQ(slices.back().status, Status::ok) << slices.back().message;
+      for (const DesignPoint& d : slices.back().designs) EXPECT_EQ(d.index % count, k);
+    }
+    const DesignStudyResult merged = merge_design_slices(slices, whole.designs.size());
+    ASSERT_EQ(merged.status, Status::ok) << merged.message;
+    ASSERT_EQ(merged.designs.size(), whole.designs.size());
+    for (std::size_t i = 0; i < whole.designs.size(); ++i) {
+      EXPECT_EQ(merged.designs[i].index, i);
+      EXPECT_EQ(merged.designs[i].values, whole.designs[i].values);
+      EXPECT_EQ(merged.designs[i].measure, whole.designs[i].measure);
+      EXPECT_EQ(merged.designs[i].cells, whole.designs[i].cells);
+    }
+    EXPECT_EQ(merged.optimum, whole.optimum);
+    if (count == 12) {
+      EXPECT_TRUE(slices.back().designs.empty());  // 9 designs: slices 9..11 have none
+    }
+    if (count == 2) {
+      EXPECT_NE(merge_design_slices({slices[0]}, whole.designs.size()).message.find("missing"), std::string::npos);
+      EXPECT_NE(merge_design_slices({slices[0], slices[0], slices[1]}, whole.designs.size()).message.find("repeated"),
+                std::string::npos);
+    }
+  }
+  r.slice_index = 2;
+  r.slice_count = 2;
+  EXPECT_EQ(run_design_study(base, r).status, Status::invalid_request);
+}
+
+// The robot file's structural and Omega_initial switches, overridden per study, reach every design.
+TEST(DesignStudy, StructuralAndBoxOverridesReachEveryDesign) {
+  DesignStudyRequest r = cdr_request(0.02);
+  r.structural = true;
+  r.workspace_box = true;
+  const RobotDescription d = design_variant(file("cdr"), r, {70 * kDeg, 0.06});
+  EXPECT_TRUE(d.cdr().interference.structural);
+  EXPECT_TRUE(d.cdr().interference.workspace_box);
+  r.structural = false;
+  r.workspace_box = false;
+  const RobotDescription e = design_variant(file("cdr"), r, {70 * kDeg, 0.06});
+  EXPECT_FALSE(e.cdr().interference.structural);
+  EXPECT_FALSE(e.cdr().interference.workspace_box);
+}
+
 }  // namespace
 }  // namespace contimo

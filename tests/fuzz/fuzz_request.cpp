@@ -10,6 +10,7 @@
 #include "contimo/workspace.hpp"
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/calibration_wire.hpp"
+#include "contimo_wire/design_wire.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
@@ -120,6 +121,19 @@ void convert_valid(const contimo_msgs::Request& r) {
         wire::BacklashGoal g;
         CONTIMO_FUZZ_CHECK(!wire::parse_backlash_goal(r.motion_spec(), &g));
         CONTIMO_FUZZ_CHECK(g.resolution >= wire::min_backlash_resolution && std::isfinite(g.phi));
+        return;
+      }
+      if (r.job()[0].kind() == contimo_msgs::JOB_DESIGN) {
+        wire::DesignGoal g;
+        CONTIMO_FUZZ_CHECK(!wire::parse_design_goal(r.motion_spec(), &g));
+        CONTIMO_FUZZ_CHECK(g.study.slice_index < g.study.slice_count && g.study.slice_count <= wire::max_slices);
+        CONTIMO_FUZZ_CHECK(g.study.resolution == 0.0 || (g.study.resolution >= wire::min_design_resolution &&
+                                                         g.study.resolution <= wire::max_design_resolution));
+        // make_design_job's first robot check: the grid of designs for each robot, bounded by max_designs.
+        for (const RobotModel* m : {fuzz::robots().cdr.get(), fuzz::robots().planar.get()}) {
+          std::string problem;
+          CONTIMO_FUZZ_CHECK(design_grid(m->description(), g.study, problem).size() <= wire::max_designs);
+        }
         return;
       }
       // JobManager::start: the goal for the robot's type, then the grid size against the daemon's cell limit.

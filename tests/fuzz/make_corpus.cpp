@@ -21,6 +21,7 @@
 #include "contimo/workspace.hpp"
 #include "contimo_idl/guarded_types.hpp"
 #include "contimo_wire/calibration_wire.hpp"
+#include "contimo_wire/design_wire.hpp"
 #include "contimo_wire/constrained_wire.hpp"
 #include "contimo_wire/job_wire.hpp"
 #include "contimo_wire/kinetostatic_wire.hpp"
@@ -218,6 +219,16 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   r.job({backlash});
   r.motion_spec(wire::backlash_goal_json({0.1, 0.004, MotorParams{2048, {6, 8, 10}}}));
   put("job_start_backlash", r);
+  r = base(contimo_msgs::OP_JOB_START, "cdr", id++);
+  contimo_msgs::JobGoal design;
+  design.kind(contimo_msgs::JOB_DESIGN);
+  r.job({design});
+  wire::DesignGoal study;
+  study.study.sweeps = {{"alpha", 1.0, 1.4, 0.2}, {"L", 0.05, 0.07, 0.01}};
+  study.study.resolution = 0.02;
+  study.study.slice_count = 2;
+  r.motion_spec(wire::design_goal_json(study));
+  put("job_start_design", r);
   r = base(contimo_msgs::OP_EVALUATE, "planar", id++);
   r.motion_spec(wire::evaluate_input_json({"target,x_cmd,y_cmd,phi_cmd,x,y,phi\na,0,0,0,0.001,0,0\n", "p.csv", ""}));
   put("evaluate", r);

@@ -145,8 +145,9 @@ target_link_libraries(test_service_guarded_types PRIVATE contimo::idl GTest::gte
 contimo_target_options(test_service_guarded_types)
 gtest_discover_tests(test_service_guarded_types DISCOVERY_TIMEOUT 30 PROPERTIES LABELS service TIMEOUT 60)
 
-# The calibrate/backlash goals and the evaluate input through wire::validate (calibration_wire.hpp).
-add_executable(test_service_calibration_wire test_calibration_wire.cpp)
+# The calibrate/backlash goals and the evaluate input through wire::validate (calibration_wire.hpp), and the
+# design job's goal and result (design_wire.hpp).
+add_executable(test_service_calibration_wire test_calibration_wire.cpp test_design_wire.cpp)
 target_link_libraries(test_service_calibration_wire PRIVATE contimo::wire GTest::gtest_main)
 contimo_target_options(test_service_calibration_wire)
 gtest_discover_tests(test_service_calibration_wire DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
@@ -241,6 +242,18 @@ contimo_target_options(test_service_e2e_calibration)
 gtest_discover_tests(test_service_e2e_calibration DISCOVERY_TIMEOUT 30
                      PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                      ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
+
+# The design study as daemon jobs (test_e2e_design.cpp): the daemon's study is the local one, progress and cancel,
+# refusals, and two daemons taking a slice each (~15 s; RUN_SERIAL: the cancelled study keeps both cores busy).
+add_executable(test_service_e2e_design test_e2e_design.cpp ${CONTIMO_DDS_TEST_SOURCES})
+target_link_libraries(test_service_e2e_design PRIVATE contimo::client nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_service_e2e_design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_service_e2e_design PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
+                                                           CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
+add_dependencies(test_service_e2e_design contimod contimo)
+contimo_target_options(test_service_e2e_design)
+gtest_discover_tests(test_service_e2e_design DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS "service" TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
 
 # gtest_discover_tests (CMake 3.25) flattens a list in PROPERTIES ("LABELS a;b" sets LABELS=a and a property
 # named b), so the kinetostatic and constrained service tests get their extra labels from a CTest include file
