@@ -11,6 +11,7 @@
 
 #include "cmd_calibration.hpp"
 #include "contimo/design_study.hpp"
+#include "contimo_cli/json_output.hpp"
 #include "contimo/planar_alpha_workspace.hpp"
 #include "stop_signal.hpp"
 #include "svg_panel.hpp"
@@ -36,15 +37,6 @@ DesignSweep parse_sweep(const std::string& text) {
     s.step *= kDeg;
   }
   return s;
-}
-
-std::string measure_key(RobotType t) { return t == RobotType::cdr ? "volume" : "area"; }
-
-nlohmann::json design_json(const DesignStudyResult& r, const DesignPoint& d) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t k = 0; k < r.names.size(); ++k) j[r.names[k]] = d.values[k];
-  j[measure_key(r.robot)] = d.measure;
-  return j;
 }
 
 std::string study_csv(const DesignStudyResult& r) {
@@ -297,9 +289,7 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
       j["method"] = alpha ? "alpha_shapes" : "grid";
       if (alpha) j["alpha_m"] = o.alpha;
     }
-    j["designs"] = nlohmann::json::array();
-    for (const DesignPoint& d : r.designs) j["designs"].push_back(design_json(r, d));
-    j["optimum"] = r.optimum >= 0 ? design_json(r, r.designs[static_cast<std::size_t>(r.optimum)]) : nlohmann::json();
+    j.update(design_object(r));  // designs and optimum, as the gateway gives them
     if (!o.csv.empty()) j["csv"] = o.csv;
     if (!pictures.empty()) j["svg"] = pictures;
     if (!local) {  // where the daemon jobs ran: one slice per instance

@@ -1,10 +1,11 @@
-// Jobs over HTTP: POST /v1/jobs starts a workspace, calibrate or backlash job on the daemon (202 and its id),
+// Jobs over HTTP: POST /v1/jobs starts a workspace, calibrate, backlash or design job on the daemon (202 and its id),
 // GET /v1/jobs lists this gateway's jobs, GET /v1/jobs/{id} says where one stands and, once completed, carries
-// its result (the JSON `contimo workspace/calibrate/backlash --json` prints; ?svg=1 adds a workspace picture),
+// its result (the JSON `contimo workspace/calibrate/backlash/design --json` prints; ?svg=1 adds a workspace picture),
 // DELETE /v1/jobs/{id} cancels it.
 #include "contimo_cli/json_output.hpp"
 #include "contimo_cli/dds_errors.hpp"
 #include "contimo_client/calibration.hpp"
+#include "contimo_client/design.hpp"
 #include "gateway.hpp"
 #include "requests.hpp"
 // After every other header: <resolv.h>, which it includes, defines _res, a name Eigen uses.
@@ -55,6 +56,7 @@ Answer Gateway::job_start(const httplib::Request& req) {
     switch (start.kind) {
       case JobStart::Kind::calibrate: return client::job_start_calibrate(client_, robot, start.calibrate, call_);
       case JobStart::Kind::backlash: return client::job_start_backlash(client_, robot, start.backlash, call_);
+      case JobStart::Kind::design: return client::job_start_design(client_, robot, start.design, call_);
       case JobStart::Kind::workspace: break;
     }
     return client_.job_start_workspace(robot, start.workspace, call_);
@@ -93,6 +95,8 @@ Answer Gateway::job_get(const httplib::Request& req) {
       j["result"] = std::move(*c);
     } else if (auto b = client::backlash_of(r)) {
       j["result"] = std::move(*b);
+    } else if (auto d = client::design_of(r)) {
+      j["result"] = cli::design_object(*d);  // `contimo design --json`'s designs and optimum
     }
   }
   if (!r.message.empty()) j["message"] = r.message;

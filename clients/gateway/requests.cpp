@@ -114,8 +114,11 @@ JobStart job_start(const json& body, double default_resolution) {
   } else if (kind == "backlash") {
     j.kind = JobStart::Kind::backlash;
     if (auto e = wire::parse_backlash_goal(goal_text(body), &j.backlash)) throw BadRequest(*e);
+  } else if (kind == "design") {
+    j.kind = JobStart::Kind::design;
+    if (auto e = wire::parse_design_goal(goal_text(body), &j.design)) throw BadRequest(*e);
   } else {
-    throw BadRequest("kind: expects \"workspace\", \"calibrate\" or \"backlash\", got \"" + kind + "\"");
+    throw BadRequest("kind: expects \"workspace\", \"calibrate\", \"backlash\" or \"design\", got \"" + kind + "\"");
   }
   return j;
 }
@@ -125,6 +128,7 @@ const char* to_string(JobStart::Kind k) {
     case JobStart::Kind::workspace: return "workspace";
     case JobStart::Kind::calibrate: return "calibrate";
     case JobStart::Kind::backlash: return "backlash";
+    case JobStart::Kind::design: return "design";
   }
   return "workspace";
 }

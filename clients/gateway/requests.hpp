@@ -19,6 +19,7 @@
 #include "contimo/types.hpp"
 #include "contimo/workspace.hpp"
 #include "contimo_wire/calibration_wire.hpp"
+#include "contimo_wire/design_wire.hpp"
 
 namespace contimo::gateway {
 
@@ -37,11 +38,12 @@ FkRequest fk_request(const nlohmann::json& body);
 MotionSpec plan_spec(const nlohmann::json& body);
 
 struct JobStart {
-  enum class Kind { workspace, calibrate, backlash } kind = Kind::workspace;
+  enum class Kind { workspace, calibrate, backlash, design } kind = Kind::workspace;
   std::string robot;
   WorkspaceRequest workspace;
   wire::CalibrateGoal calibrate;
   wire::BacklashGoal backlash;
+  wire::DesignGoal design;  //!< one job: the whole study on one daemon (or the goal's slice)
 };
 //! `default_resolution(cdr)` gives the CLI's default grid when "resolution" is absent.
 JobStart job_start(const nlohmann::json& body, double default_resolution);

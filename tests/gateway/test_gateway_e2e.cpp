@@ -166,6 +166,8 @@ TEST_F(GatewayE2E, BadRequestsAreAnsweredWithAMessage) {
       {"/v1/jobs", R"({"robot": "cdr", "kind": "dance"})", 400, "kind:"},
       {"/v1/jobs", R"({"robot": "cdr", "resolution": "fine"})", 400, "resolution: not a number"},
       {"/v1/jobs", R"({"robot": "planar", "kind": "backlash", "goal": {"resolution": -1}})", 400, "resolution"},
+      {"/v1/jobs", R"({"robot": "planar", "kind": "design", "goal": {"sweeps": []}})", 400, "sweeps"},
+      {"/v1/jobs", R"({"robot": "planar", "kind": "design", "goal": {"sweeps": [{"name": "beta", "from": 1, "to": 2, "step": 1}]}})", 400, "unknown design parameter 'beta'"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.path) + " " + c.body);
@@ -199,6 +201,28 @@ TEST_F(GatewayE2E, BadRequestsAreAnsweredWithAMessage) {
   // The daemon is still there and well.
   EXPECT_TRUE(daemon_->running());
   EXPECT_EQ(post("/v1/ik", {{"robot", "cdr"}, {"position", {0.075, 0, -0.175}}})->status, 200);
+}
+
+// A design study over HTTP: one daemon job, its designs and optimum as `contimo --local design --json` has them.
+TEST_F(GatewayE2E, DesignJobCompletesWithTheLocalStudy) {
+  auto start = post("/v1/jobs", {{"robot", "planar"}, {"kind", "design"},
+                                 {"goal", {{"sweeps", {{{"name", "r_base"}, {"from", 0.25}, {"to", 0.30}, {"step", 0.025}}}}}}});
+  ASSERT_TRUE(start);
+  ASSERT_EQ(start->status, 202) << start->body;
+  EXPECT_EQ(body_of(start)["kind"], "design");
+  const std::string id = body_of(start)["job_id"];
+  json done;
+  for (int i = 0; i < 300; ++i) {
+    done = body_of(http_->Get(("/v1/jobs/" + id).c_str()));
+    if (done.value("state", "") != "running" && done.value("state", "") != "queued") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_EQ(done["state"], "completed") << done;
+  const json want = local("design --robot planar --sweep r_base=0.25:0.30:0.025");
+  ASSERT_TRUE(done.contains("result")) << done;
+  EXPECT_EQ(done["result"]["designs"], want["designs"]);
+  EXPECT_EQ(done["result"]["optimum"], want["optimum"]);
+  EXPECT_EQ(done["result"]["designs"].size(), 3u);
 }
 
 TEST_F(GatewayE2E, WorkspaceJobCompletesAndAnotherIsCancelled) {

@@ -250,7 +250,10 @@ target_link_libraries(test_service_e2e_design PRIVATE contimo::client nlohmann_j
 target_include_directories(test_service_e2e_design PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_service_e2e_design PRIVATE CONTIMOD_PATH="$<TARGET_FILE:contimod>"
                                                            CONTIMO_CLI_PATH="$<TARGET_FILE:contimo>")
-add_dependencies(test_service_e2e_design contimod contimo)
+add_dependencies(test_service_e2e_design contimod)
+if(NOT CONTIMO_TSAN)  # the TSan suite runs only its client-library test (label tsan below): no CLI to build there
+  add_dependencies(test_service_e2e_design contimo)
+endif()
 contimo_target_options(test_service_e2e_design)
 gtest_discover_tests(test_service_e2e_design DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS "service" TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${CONTIMO_SERVICE_TEST_ENV}")
@@ -275,6 +278,13 @@ file(WRITE ${CONTIMO_FEATURE_LABELS_FILE}
      # report: 6 of 18 failed on this 2-core VM under load), and the lanes they use are the engine tests' Lane.
      "foreach(t IN LISTS test_service_engine_TESTS test_service_fair_queue_TESTS test_service_e2e_TESTS)\n"
      "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;tsan\")\n"
+     "endforeach()\n"
+     # The design job's threads against its client's job driver (feedback on the DDS thread): the one design
+     # test that needs no CLI.
+     "foreach(t IN LISTS test_service_e2e_design_TESTS)\n"
+     "  if(t MATCHES \"ProgressRisesAndACancel\")\n"
+     "    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"service;tsan\")\n"
+     "  endif()\n"
      "endforeach()\n"
      # Hostile peers; the isolation and type-object ones are security findings too.
      "foreach(t IN LISTS test_service_hostile_TESTS)\n"
@@ -302,7 +312,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CONTIMO_FEATURE_LABE
 # programs, the daemon and its Ipopt worker, and the clients the e2e tests start.
 if(CONTIMO_TSAN)
   add_custom_target(contimo_tsan_suite DEPENDS test_service_engine test_service_fair_queue test_service_e2e
-                    contimod contimo-ipopt-worker contimo_check_client)
+                    test_service_e2e_design contimod contimo-ipopt-worker contimo_check_client)
 endif()
 
 # The daemon's second announcement to a newcomer (service/daemon/announcer.hpp), watched by a bare participant.

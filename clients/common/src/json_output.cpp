@@ -94,4 +94,17 @@ json workspace_object(const std::string& robot, bool cdr, double resolution, con
   return report;
 }
 
+json design_object(const DesignStudyResult& r) {
+  auto point = [&r](const DesignPoint& d) {
+    json j = json::object();
+    for (std::size_t k = 0; k < r.names.size() && k < d.values.size(); ++k) j[r.names[k]] = d.values[k];
+    j[r.robot == RobotType::cdr ? "volume" : "area"] = d.measure;
+    return j;
+  };
+  json designs = json::array();
+  for (const DesignPoint& d : r.designs) designs.push_back(point(d));
+  return {{"designs", std::move(designs)},
+          {"optimum", r.optimum >= 0 ? point(r.designs[static_cast<std::size_t>(r.optimum)]) : json()}};
+}
+
 }  // namespace contimo::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "contimo/design_study.hpp"
 #include "contimo/trajectory.hpp"
 #include "contimo/types.hpp"
 #include "contimo/workspace.hpp"
@@ -28,5 +29,9 @@ nlohmann::json trajectory_object(const std::string& robot, const Trajectory& t);
 //! with the ratio to the CDR paper's volume) or the planar area at phi of `results.front()`.
 nlohmann::json workspace_object(const std::string& robot, bool cdr, double resolution,
                                 const std::vector<WorkspaceResult>& results);
+
+//! A design study's `designs` [{the swept parameters by name, `volume` (CDR, m^3) or `area` (planar, m^2)}] and
+//! `optimum` (the same keys; null when no design completed), the keys `contimo design --json` prints them with.
+nlohmann::json design_object(const DesignStudyResult& r);
 
 }  // namespace contimo::cli
