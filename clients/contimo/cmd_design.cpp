@@ -195,7 +195,7 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
       "travel and (--hold) the tube length D or the translator's length 2L + D. JSON output is SI (rad, m, m^3, m^2).");
   d->add_option("--sweep", o.sweeps, "NAME=FROM:TO:STEP (alpha in degrees; L and r_base in m); repeat for two")
       ->required();
-  d->add_option("--resolution", o.resolution, "Workspace grid spacing [m] (default 0.01 for cdr, 0.002 for planar)")
+  d->add_option("--resolution", o.resolution, "Workspace grid spacing [m] (default 0.01 for cdr, 0.002 for planar; a daemon job: at least 0.001)")
       ->check(CLI::Range(1e-4, 0.1));
   d->add_option("--phi", o.phi, "Planar: platform orientation [rad]")->capture_default_str();
   d->add_option("--interference", o.interference,

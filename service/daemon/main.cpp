@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--job-threads", c.engine.jobs.threads, "Threads per job: a workspace job's grid rows, a design job's designs")
       ->capture_default_str()->check(CLI::Range(1, 64));
-  app.add_option("--job-max-s", job_max_s, "A job running longer than this fails [s] (a full CDR design study on one thread: ~200 s)")
+  app.add_option("--job-max-s", job_max_s, "A job running longer than this fails [s]")
       ->capture_default_str()->check(CLI::Range(1.0, 86400.0));
   app.add_option("--job-ttl-s", job_ttl_s, "Keep a finished job's result this long [s]")
       ->capture_default_str()->check(CLI::PositiveNumber);

@@ -66,7 +66,7 @@ timed() {  # name, command...: the wall time into $work/name.s, the JSON into $w
 }
 
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-timed local "${run[@]}" "$cli" --local --threads 2 "${study[@]}"
+timed local "${run[@]}" "$cli" --local "${study[@]}" --threads 2
 start_daemon one 2 yes
 timed one "${run[@]}" "$cli" --domain "$domain" --timeout 30 "${study[@]}"
 stop_daemons
