@@ -20,6 +20,15 @@ using client::Code;
 
 client::Millis millis(double s) { return client::Millis(static_cast<int64_t>(s * 1000.0)); }
 
+//! A job call that failed: a refused goal reads as the local run's error, a service failure as the daemon's.
+[[noreturn]] void throw_job_failure(Code code, const std::string& message) {
+  if (code == Code::invalid_request) throw std::runtime_error(strip_op(message, "job_start"));
+  client::Result failed;
+  failed.code = code;
+  failed.message = message;
+  throw service_failure(failed);
+}
+
 class DdsBackend final : public Backend {
  public:
   explicit DdsBackend(const DdsOptions& o) : client_(client_options(o)), spreading_(o.instance.empty() && o.spread != "unaddressed") {
@@ -43,13 +52,7 @@ class DdsBackend final : public Backend {
       if (progress) progress({static_cast<std::size_t>(fraction * 1000.0 + 0.5), 1000, elapsed});
     };
     client::JobOutcome job = client::run_workspace_job(client_, robot, r, bar, cancel, call_);
-    if (job.code != Code::ok) {
-      if (job.code == Code::invalid_request) throw std::runtime_error(strip_op(job.message, "job_start"));
-      client::Result failed;
-      failed.code = job.code;
-      failed.message = job.message;
-      throw service_failure(failed);
-    }
+    if (job.code != Code::ok) throw_job_failure(job.code, job.message);
     if (job.state == client::JobState::completed && job.workspace) return std::move(*job.workspace);
     WorkspaceResult w;
     w.status = job.state == client::JobState::cancelled ? Status::cancelled : Status::invalid_request;
@@ -77,13 +80,7 @@ class DdsBackend final : public Backend {
     goal.study.measure = nullptr;
     client::DesignOutcome job = client::run_design_job(client_, robot, goal, progress, cancel, call_);
     if (slices) *slices = {job.instances, job.designs};
-    if (job.code != Code::ok) {
-      if (job.code == Code::invalid_request) throw std::runtime_error(strip_op(job.message, "job_start"));
-      client::Result failed;
-      failed.code = job.code;
-      failed.message = job.message;
-      throw service_failure(failed);
-    }
+    if (job.code != Code::ok) throw_job_failure(job.code, job.message);
     if (job.state == client::JobState::completed && job.study) return std::move(*job.study);
     if (job.state == client::JobState::cancelled) {
       DesignStudyResult r;

@@ -30,23 +30,8 @@ done
 contimod=$build/service/contimod
 cli=$build/clients/contimo/contimo
 for p in "$contimod" "$cli"; do [ -x "$p" ] || { echo "design_daemons.sh: $p not built" >&2; exit 2; }; done
-domain=${CONTIMO_BENCH_DOMAIN:-7}
-work=$(mktemp -d)
-pids=()
-ns=
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  [ -z "$ns" ] || ip netns del "$ns" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-run=()
-if [ "$(id -u)" = 0 ] && ip netns add "cmdesign$$" 2>/dev/null; then
-  ns=cmdesign$$
-  ip -n "$ns" link set lo up
-  run=(ip netns exec "$ns")
-fi
+# shellcheck source=bench_env.sh
+source "$here/bench_env.sh" cmdesign
 study=(--robot cdr design "${sweeps[@]}" --resolution "$resolution" --json)
 
 start_daemon() {  # id, job threads, unaddressed

@@ -43,23 +43,8 @@ load=$build/clients/load/contimo-load
 for p in "$contimod" "$load"; do [ -x "$p" ] || { echo "multi_instance.sh: $p not built" >&2; exit 2; }; done
 cores=$(nproc)
 [ "$cores" -ge 2 ] || { echo "multi_instance.sh: needs 2 cores (one per daemon), this machine has $cores" >&2; exit 2; }
-domain=${CONTIMO_BENCH_DOMAIN:-7}
-work=$(mktemp -d)
-pids=()
-ns=
-cleanup() {
-  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  [ -z "$ns" ] || ip netns del "$ns" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-run=()
-if [ "$(id -u)" = 0 ] && ip netns add "cmbench$$" 2>/dev/null; then
-  ns=cmbench$$
-  ip -n "$ns" link set lo up
-  run=(ip netns exec "$ns")
-fi
+# shellcheck source=bench_env.sh
+source "$here/bench_env.sh" cmbench
 
 # Daemon `id` pinned to core `core`, one solver worker; `a` also takes unaddressed requests.
 start_daemon() {

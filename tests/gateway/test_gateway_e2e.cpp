@@ -57,6 +57,16 @@ class GatewayE2E : public ::testing::Test {
   httplib::Result post(const std::string& path, const json& body) {
     return http_->Post(path.c_str(), body.dump(), "application/json");
   }
+  //! GET /v1/jobs/ID until the job is neither queued nor running (bounded: 30 s), its last answer.
+  json until_finished(const std::string& id) {
+    json done;
+    for (int i = 0; i < 300; ++i) {
+      done = body_of(http_->Get(("/v1/jobs/" + id).c_str()));
+      if (done.value("state", "") != "running" && done.value("state", "") != "queued") break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return done;
+  }
 
   static int domain_;
   static std::unique_ptr<Daemon> daemon_;
@@ -211,12 +221,7 @@ TEST_F(GatewayE2E, DesignJobCompletesWithTheLocalStudy) {
   ASSERT_EQ(start->status, 202) << start->body;
   EXPECT_EQ(body_of(start)["kind"], "design");
   const std::string id = body_of(start)["job_id"];
-  json done;
-  for (int i = 0; i < 300; ++i) {
-    done = body_of(http_->Get(("/v1/jobs/" + id).c_str()));
-    if (done.value("state", "") != "running" && done.value("state", "") != "queued") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  const json done = until_finished(id);
   ASSERT_EQ(done["state"], "completed") << done;
   const json want = local("design --robot planar --sweep r_base=0.25:0.30:0.025");
   ASSERT_TRUE(done.contains("result")) << done;
@@ -230,12 +235,7 @@ TEST_F(GatewayE2E, WorkspaceJobCompletesAndAnotherIsCancelled) {
   ASSERT_TRUE(start);
   ASSERT_EQ(start->status, 202) << start->body;
   const std::string id = body_of(start)["job_id"];  // a decimal string (64-bit ids)
-  json done;
-  for (int i = 0; i < 300; ++i) {
-    done = body_of(http_->Get(("/v1/jobs/" + id).c_str()));
-    if (done.value("state", "") != "running" && done.value("state", "") != "queued") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  const json done = until_finished(id);
   ASSERT_EQ(done["state"], "completed") << done;
   EXPECT_DOUBLE_EQ(done["progress"].get<double>(), 1.0);
   json want = local("workspace --robot planar --resolution 0.004");
