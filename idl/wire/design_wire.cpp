@@ -62,8 +62,7 @@ std::optional<std::string> parse_design_goal(const std::string& text_in, DesignG
     r.sweeps.push_back(sweep);
   }
   if (designs > static_cast<double>(max_designs))
-    return refusal("the sweeps make " + std::to_string(static_cast<long long>(designs)) + " designs, more than " +
-                   std::to_string(max_designs) + " (use coarser steps)");
+    return refusal("the sweeps make more than " + std::to_string(max_designs) + " designs (use coarser steps)");
   if (j->contains("resolution") &&
       (!j->at("resolution").is_number() || j->at("resolution").get<double>() != 0.0))
     if (auto e = number(*j, "resolution", kWhat, min_design_resolution, max_design_resolution, r.resolution)) return e;

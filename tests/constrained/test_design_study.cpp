@@ -167,6 +167,25 @@ TEST(DesignStudy, SlicesMergeIntoTheWholeStudy) {
   EXPECT_EQ(run_design_study(base, r).status, Status::invalid_request);
 }
 
+// A cell limit refuses each design whose grid is larger, with the count.
+TEST(DesignStudy, ACellLimitRefusesTheDesignsOverIt) {
+  DesignStudyRequest r = cdr_request(0.02);
+  const DesignStudyResult free = run_design_study(file("cdr"), r);
+  ASSERT_EQ(free.status, Status::ok);
+  // A limit of one cell refuses every design, with the count; a limit above every grid changes nothing.
+  r.max_cells = 1;
+  const DesignStudyResult tight = run_design_study(file("cdr"), r);
+  ASSERT_EQ(tight.status, Status::ok);
+  for (const DesignPoint& d : tight.designs) {
+    EXPECT_EQ(d.status, Status::invalid_request);
+    EXPECT_NE(d.message.find("more than the limit of 1 cells"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(tight.optimum, -1);
+  r.max_cells = 1u << 30;
+  const DesignStudyResult loose = run_design_study(file("cdr"), r);
+  for (std::size_t i = 0; i < loose.designs.size(); ++i) EXPECT_EQ(loose.designs[i].measure, free.designs[i].measure);
+}
+
 // The robot file's structural and Omega_initial switches, overridden per study, reach every design.
 TEST(DesignStudy, StructuralAndBoxOverridesReachEveryDesign) {
   DesignStudyRequest r = cdr_request(0.02);

@@ -125,6 +125,7 @@ TEST_F(DesignE2E, ABadSweepIsRefusedWithItsReasonAndTheDaemonServesOn) {
       {"--robot planar design --sweep r_base=0.2:0.3:0.00001", "more than 10000"},
       {"--robot cdr design --sweep alpha=60:70:10 --resolution 0.0005", "'resolution'"},
       {"--robot cdr design --sweep L=0.05:0.06:0.01 --method alpha", "for the planar robot"},
+      {"--robot cdr design --sweep L=0.05:0.06:0.01 --resolution 0.001", "cells per design"},
   };
   for (const auto& [args, why] : cases) {
     const CommandOutput o = cli(domain, args + " 2>&1");

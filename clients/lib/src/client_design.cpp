@@ -27,7 +27,8 @@ DesignOutcome run_design_job(Client& client, const std::string& robot, wire::Des
   DesignOutcome out;
   // One slice per serving instance, never more than there are designs; a client that names one instance (or
   // none) sees one in instances() and sends one job.
-  std::vector<std::string> where = client.instances();
+  // A call that names its instance (CallOptions::instance) keeps the whole study there.
+  std::vector<std::string> where = o.instance.empty() ? client.instances() : std::vector<std::string>{o.instance};
   if (where.size() > total) where.resize(std::max<std::size_t>(total, 1));
   if (where.size() > wire::max_slices) where.resize(wire::max_slices);
   if (where.empty()) where.push_back("");

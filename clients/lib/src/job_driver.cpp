@@ -118,6 +118,7 @@ std::vector<JsonJobOutcome> drive_jobs(Client& client, const std::vector<DrivenJ
         if (!c.ok()) {
           j.code = c.code;
           j.message = c.message;
+          cancel_started();  // the others too: none is left running for nobody
           return out;
         }
       }
@@ -131,6 +132,7 @@ std::vector<JsonJobOutcome> drive_jobs(Client& client, const std::vector<DrivenJ
         if (!p.ok()) {
           j.code = p.code;
           j.message = p.message;
+          cancel_started();  // a lost daemon's job fails the lot: the others stop rather than run for nobody
           return out;
         }
         if (const auto info = job_of(p); info && !wire::is_active(info->state)) j.state = info->state;

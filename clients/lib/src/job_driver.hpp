@@ -26,7 +26,7 @@ struct DrivenJob {
 
 //! Starts the jobs in order and drives them to their ends together: `progress` gets the weighted mean of their
 //! fractions and the longest elapsed time; when `*cancel` turns true each active job is cancelled once. If a
-//! start fails, the jobs already started are cancelled and the outcomes so far returned (the failed one with
+//! start, a cancel or a poll fails, every job still active is cancelled and the outcomes so far returned (the failed one with
 //! its code; later ones never started). A completed job's result is `decode`d (with the job's position); a result it cannot decode makes
 //! that outcome internal.
 std::vector<JsonJobOutcome> drive_jobs(Client& client, const std::vector<DrivenJob>& jobs,

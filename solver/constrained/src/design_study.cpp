@@ -136,6 +136,15 @@ DesignPoint evaluate_design(const RobotDescription& base, const DesignStudyReque
     w.phi = r.phi;
     w.interference = r.interference;
     w.threads = 1;
+    if (r.max_cells > 0) {
+      const std::uint64_t cells = workspace_cells(*model, w);
+      if (cells > r.max_cells) {
+        out.status = Status::invalid_request;
+        out.message = "the design's grid of " + std::to_string(cells) + " cells is more than the limit of " +
+                      std::to_string(r.max_cells) + " cells; use a coarser resolution";
+        return out;
+      }
+    }
     const WorkspaceResult res = analyse_workspace(*model, w, cancel);
     out.status = res.status;
     out.message = res.message;

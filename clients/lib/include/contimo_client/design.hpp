@@ -32,7 +32,7 @@ struct DesignOutcome {
 };
 
 //! The whole study: on a client spreading over several serving instances, one slice per instance (designs
-//! i % n == k to the k-th, sorted by id), else one job. Progress is the designs' mean fraction, cancel reaches
+//! i % n == k to the k-th, sorted by id), else one job (also when `o.instance` names one: it takes the study). Progress is the designs' mean fraction, cancel reaches
 //! every slice; a slice that fails fails the study. `goal.study.slice_*` are set here.
 DesignOutcome run_design_job(Client& client, const std::string& robot, wire::DesignGoal goal,
                              const std::function<void(double fraction, double elapsed_s)>& progress,

@@ -5,6 +5,7 @@
 //! Pure C++, deterministic, cancellable, with progress; one design at a time is the unit a daemon spreads.
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -49,6 +50,9 @@ struct DesignStudyRequest {
   //! slice per daemon when a study is spread over several (merge_design_slices joins them). Interleaved, not
   //! contiguous, so each slice gets its share of the cheap and the costly corners of the sweep.
   std::size_t slice_index = 0, slice_count = 1;
+  //! The grid method: a design whose workspace grid has more cells is not evaluated (its status invalid_request,
+  //! the message says how many); 0: no limit. A daemon bounds each running design's memory so.
+  std::uint64_t max_cells = 0;
 };
 
 struct DesignPoint {
