@@ -144,7 +144,7 @@ TEST(Churn, AClientKilledMidJobHasItsJobCancelled) {
 }
 
 // Promise 5: SIGTERM under 16 clients with calls in flight: every call that was sent ends ok or shutting_down
-// (none in timeout), and the daemon exits 0 within 2 s.
+// (none in timeout; a call not sent for want of a serving daemon is not one), and the daemon exits 0 within 2 s.
 TEST(Churn, SigtermUnderSixteenClientsAnswersEveryCallAndExitsWithinTwoSeconds) {
   const int domain = test_domain();
   Daemon daemon(domain);
@@ -189,7 +189,12 @@ TEST(Churn, SigtermUnderSixteenClientsAnswersEveryCallAndExitsWithinTwoSeconds) 
   EXPECT_LT(exit_ms, 2000.0);
   EXPECT_EQ(timed_out.load(), 0) << "a call sent before the daemon went ended in timeout";
   EXPECT_GT(ok.load(), 0);
-  EXPECT_GT(shutting.load(), 0) << "no call saw the shutdown (the test did not test it)";
+  // Each client must have met the shutdown while calling, one way or the other: a shutting_down answer to a call
+  // that reached the draining daemon, or (since clients follow instances on the status topic) no serving
+  // instance for its next call, once the daemon's draining status sample came first. Which comes first is a race
+  // between that sample and the requests in flight: on a quiet machine every client can learn from the sample
+  // (seen: shutting_down 0, not sent 128 = all 16 clients' batches), so the test cannot ask for the answer.
+  EXPECT_GT(shutting.load() + unsent.load(), 0) << "no call saw the shutdown (the test did not test it)";
 }
 
 //! contimo-load with `requests` requests from 16 clients; RSS and /dev/shm flat.
