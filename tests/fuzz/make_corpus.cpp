@@ -219,6 +219,10 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   r.job({backlash});
   r.motion_spec(wire::backlash_goal_json({0.1, 0.004, MotorParams{2048, {6, 8, 10}}}));
   put("job_start_backlash", r);
+  r = base(contimo_msgs::OP_EVALUATE, "planar", id++);
+  r.motion_spec(wire::evaluate_input_json({"target,x_cmd,y_cmd,phi_cmd,x,y,phi\na,0,0,0,0.001,0,0\n", "p.csv", ""}));
+  put("evaluate", r);
+  // The design job (design_wire.hpp), after evaluate so that every earlier seed keeps its request id.
   r = base(contimo_msgs::OP_JOB_START, "cdr", id++);
   contimo_msgs::JobGoal design;
   design.kind(contimo_msgs::JOB_DESIGN);
@@ -229,9 +233,6 @@ void write_requests(const RobotModel& cdr, const RobotModel& planar) {
   study.study.slice_count = 2;
   r.motion_spec(wire::design_goal_json(study));
   put("job_start_design", r);
-  r = base(contimo_msgs::OP_EVALUATE, "planar", id++);
-  r.motion_spec(wire::evaluate_input_json({"target,x_cmd,y_cmd,phi_cmd,x,y,phi\na,0,0,0,0.001,0,0\n", "p.csv", ""}));
-  put("evaluate", r);
   (void)cdr;
   (void)planar;
 }
