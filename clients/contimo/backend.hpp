@@ -50,12 +50,16 @@ class Backend {
     std::vector<std::string> instances;
     std::vector<std::size_t> designs;
   };
+  struct DesignRemote {
+    bool alpha_shapes = false;  //!< the planar paper's method (request.measure does not travel)
+    double alpha = 0.005;       //!< its disk radius [m]
+    std::size_t instances = 0;  //!< wait for this many serving instances first; 0: those seen in a status period
+  };
   //! A design study as daemon jobs, spread over every daemon instance serving; `cancel` (SIGINT) cancels every
-  //! slice. `request.measure` and `threads` do not travel: `alpha_shapes` picks the planar paper's method (disk
-  //! radius `alpha` [m]). Throws std::runtime_error when a slice is refused or fails; a cancelled study is
-  //! returned with status cancelled.
+  //! slice. `request.measure` and `threads` do not travel. Throws std::runtime_error when a slice is refused or
+  //! fails; a cancelled study is returned with status cancelled.
   virtual DesignStudyResult design(const std::string& /*robot*/, const DesignStudyRequest& /*request*/,
-                                   bool /*alpha_shapes*/, double /*alpha*/,
+                                   const DesignRemote& /*how*/,
                                    const std::function<void(double, double)>& /*progress*/,
                                    const std::atomic<bool>* /*cancel*/, DesignSlices* /*slices*/) {
     throw std::runtime_error("design runs in this process: add --local");

@@ -210,6 +210,10 @@ CLI::App* add_design_command(CLI::App& app, DesignOptions& o) {
       ->check(CLI::IsMember({"tube", "translator"}))->capture_default_str();
   d->add_option("--csv", o.csv, "Write the table of designs here");
   d->add_option("--svg-dir", o.svg_dir, "Write the pictures into this directory (it must exist)");
+  d->add_option("--instances", o.instances,
+                "Daemon: wait (up to 10 s) until this many instances serve, then cut the study into one slice each\n"
+                "(default: the instances on the status topic within one status period, 1.2 s)")
+      ->check(CLI::Range(1, 64));
   d->add_option("--threads", o.threads, "--local: designs evaluated at once (a daemon uses its --job-threads)")->check(CLI::Range(1, 64))->capture_default_str();
   d->add_option("--method", o.method,
                 "Planar: the workspace by grid cells (IK per cell), or by the planar paper's method: leg point clouds\n"
@@ -248,7 +252,7 @@ int run_design(Backend& backend, const std::string& robot, const DesignOptions& 
                                [&](std::size_t done, std::size_t total, double t) {
                                  bar(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0, t);
                                })
-            : backend.design(robot, req, alpha, o.alpha, bar, &stop, &slices);
+            : backend.design(robot, req, {alpha, o.alpha, static_cast<std::size_t>(o.instances)}, bar, &stop, &slices);
   progress_line(1.0, r.elapsed_s);
   end_progress_line();
   if (r.status == Status::cancelled) {

@@ -22,10 +22,12 @@ struct DesignOptions {
   int threads = 2;
   std::string method = "grid";       // planar: grid | alpha (the planar paper's alpha shapes)
   double alpha = 0.005;              // planar, alpha method: alpha-disk radius [m]
+  int instances = 0;                 // daemon: instances to wait for before cutting the study; 0: those seen
 };
 
 CLI::App* add_design_command(CLI::App& app, DesignOptions& options);
-//! Runs the study in this process; returns the exit status (0: completed, 130: interrupted).
+//! Runs the study (in this process with `local`, else as daemon jobs); returns the exit status (0: completed,
+//! 130: interrupted).
 int run_design(Backend& backend, const std::string& robot, const DesignOptions& options, bool json, bool local);
 
 }  // namespace contimo::cli

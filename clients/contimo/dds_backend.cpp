@@ -61,10 +61,18 @@ class DdsBackend final : public Backend {
     return w;
   }
 
-  DesignStudyResult design(const std::string& robot, const DesignStudyRequest& request, bool alpha_shapes,
-                           double alpha, const std::function<void(double, double)>& progress,
-                           const std::atomic<bool>* cancel, DesignSlices* slices) override {
-    if (spreading_) {
+  DesignStudyResult design(const std::string& robot, const DesignStudyRequest& request, const DesignRemote& how,
+                           const std::function<void(double, double)>& progress, const std::atomic<bool>* cancel,
+                           DesignSlices* slices) override {
+    if (spreading_ && how.instances > 0) {
+      if (!client_.wait_for_instances(how.instances, client::Millis(10000))) {
+        client::Result r;
+        r.code = Code::timeout;
+        r.message = "fewer than " + std::to_string(how.instances) + " contimod instances serve after 10 s (" +
+                    std::to_string(client_.instances().size()) + " do)";
+        throw service_failure(r);
+      }
+    } else if (spreading_) {
       // Every instance on the status topic (each publishes once a second) takes a slice: wait until each serves,
       // so that the study is not cut into fewer slices than there are daemons just because one answered first.
       // The first status sample, then a status period more (1 s, and a little) for the others to arrive.
@@ -76,7 +84,7 @@ class DdsBackend final : public Backend {
       }
       client_.wait_for_instances(std::max<std::size_t>(seen, 1), call_.timeout);
     }
-    wire::DesignGoal goal{request, alpha_shapes, alpha};
+    wire::DesignGoal goal{request, how.alpha_shapes, how.alpha};
     goal.study.measure = nullptr;
     client::DesignOutcome job = client::run_design_job(client_, robot, goal, progress, cancel, call_);
     if (slices) *slices = {job.instances, job.designs};

@@ -135,8 +135,8 @@ TEST_F(DesignE2E, ABadSweepIsRefusedWithItsReasonAndTheDaemonServesOn) {
   EXPECT_EQ(cli(domain, "ping >/dev/null").status, 0);
 }
 
-// Two daemons: one slice each (the CLI waits a status period to see both), both start a job, and the merged
-// study is the local one.
+// Two daemons: one slice each (the CLI waits until both serve), both start a job, and the merged study is the
+// local one; asked to wait for three, the CLI says that only two serve (exit 4).
 TEST(DesignTwoDaemons, TheStudyIsCutIntoOneSliceEachAndMergedAsTheLocalOne) {
   const int domain = feature_domain();
   const std::string a = "d" + std::to_string(getpid()) + "-a", b = "d" + std::to_string(getpid()) + "-b";
@@ -147,7 +147,9 @@ TEST(DesignTwoDaemons, TheStudyIsCutIntoOneSliceEachAndMergedAsTheLocalOne) {
   client::Client probe(client_options(domain));
   ASSERT_TRUE(probe.wait_for_instances(2, client::Millis(15000)));
   const std::string study = "--robot cdr design --sweep alpha=60:80:10 --sweep L=0.05:0.07:0.01 --resolution 0.02 --json";
-  const CommandOutput remote = cli(domain, study + " 2>/dev/null");
+  // --instances 2: the CLI's own participant must discover both daemons; without it the study is cut as many
+  // ways as instances publish a status within one period, which a loaded machine can make one.
+  const CommandOutput remote = cli(domain, study + " --instances 2 2>/dev/null");
   ASSERT_EQ(remote.status, 0) << remote.out;
   const json j = parse(remote.out);
   ASSERT_EQ(j["slices"].size(), 2u) << remote.out;
@@ -160,6 +162,9 @@ TEST(DesignTwoDaemons, TheStudyIsCutIntoOneSliceEachAndMergedAsTheLocalOne) {
   EXPECT_EQ(where, (std::set<std::string>{a, b}));
   EXPECT_EQ(designs, 9u);
   EXPECT_EQ(answer(remote), answer(local(study + " 2>/dev/null")));
+  const CommandOutput three = cli(domain, study + " --instances 3 2>&1");
+  EXPECT_EQ(three.status, 4) << three.out;
+  EXPECT_NE(three.out.find("fewer than 3 contimod instances serve after 10 s (2 do)"), std::string::npos) << three.out;
   // Each daemon's own counts: it started one design job.
   bool both = false;
   for (int i = 0; i < 12 && !both; ++i) {
