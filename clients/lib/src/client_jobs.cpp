@@ -1,11 +1,8 @@
 // Job calls (start, result, cancel) and run_workspace_job, which drives one job from its feedback.
-#include <condition_variable>
-#include <map>
-#include <mutex>
-
 #include "contimo_client/client.hpp"
 #include "contimo_client/raw.hpp"
 #include "contimo_wire/job_wire.hpp"
+#include "job_driver.hpp"
 
 namespace contimo::client {
 
@@ -47,84 +44,25 @@ std::optional<WorkspaceResult> workspace_of(const Result& r) {
 JobOutcome run_workspace_job(Client& client, const std::string& robot, const WorkspaceRequest& request,
                              const std::function<void(double, double)>& progress, const std::atomic<bool>* cancel,
                              const CallOptions& o) {
-  // Feedback may arrive before the start reply (the job starts sending at once): keep it per job id.
-  struct Seen {
-    std::mutex mutex;
-    std::condition_variable cv;
-    std::map<uint64_t, JobInfo> latest;
-    uint64_t received = 0;  // feedback samples seen: progress is reported once per new one
-  };
-  auto seen = std::make_shared<Seen>();
-  client.on_feedback([seen](const JobInfo& j) {
-    {
-      std::lock_guard<std::mutex> lock(seen->mutex);
-      seen->latest[j.job_id] = j;
-      ++seen->received;
-    }
-    seen->cv.notify_all();
-  });
-  struct Unhook {
-    Client& c;
-    ~Unhook() { c.on_feedback({}); }
-  } unhook{client};
-
+  // The one job driver (job_driver.hpp); the workspace is decoded once, as the driver collects the result, and
+  // the driver's own JSON result is only the marker that it decoded.
+  std::optional<WorkspaceResult> workspace;
+  bool malformed = false;
+  const JsonJobOutcome j = detail::drive_jobs(
+      client, {{[&] { return client.job_start_workspace(robot, request, o); }, 1.0}},
+      [&](std::size_t, const Result& r) -> std::optional<nlohmann::json> {
+        workspace = workspace_of(r);
+        malformed = !workspace;
+        if (malformed) return std::nullopt;
+        return nlohmann::json::object();
+      },
+      progress, cancel, o).front();
   JobOutcome out;
-  Result start = client.job_start_workspace(robot, request, o);
-  out.code = start.code;
-  out.message = start.message;
-  const auto job = job_of(start);
-  if (!start.ok() || !job) return out;
-  out.job_id = job->job_id;
-  out.state = job->state;
-  bool cancel_sent = false;
-  uint64_t reported = 0;
-  auto last_poll = std::chrono::steady_clock::now();
-  for (;;) {
-    std::optional<JobInfo> fb;
-    {
-      std::unique_lock<std::mutex> lock(seen->mutex);
-      seen->cv.wait_for(lock, std::chrono::milliseconds(20));
-      auto it = seen->latest.find(out.job_id);
-      if (it != seen->latest.end() && seen->received != reported) fb = it->second;
-      reported = seen->received;
-    }
-    if (fb) {
-      out.state = fb->state;
-      if (progress) progress(fb->progress, fb->elapsed_s);
-    }
-    if (!wire::is_active(*out.state)) break;
-    if (cancel && cancel->load() && !cancel_sent) {
-      cancel_sent = true;
-      Result c = client.job_cancel(out.job_id, o);
-      if (!c.ok()) {
-        out.code = c.code;
-        out.message = c.message;
-        return out;
-      }
-    }
-    // Feedback is reliable, but a poll every 2 s keeps a lost daemon from hanging the caller forever.
-    if (std::chrono::steady_clock::now() - last_poll > std::chrono::seconds(2)) {
-      last_poll = std::chrono::steady_clock::now();
-      Result p = client.job_result(out.job_id, o);
-      if (!p.ok()) {
-        out.code = p.code;
-        out.message = p.message;
-        return out;
-      }
-      if (const auto j = job_of(p); j && j->state != JobState::running) out.state = j->state;
-    }
-  }
-  Result r = client.job_result(out.job_id, o);
-  out.code = r.code;
-  out.message = r.message;
-  if (const auto j = job_of(r)) out.state = j->state;
-  if (r.ok() && out.state == JobState::completed) {
-    out.workspace = workspace_of(r);
-    if (!out.workspace) {
-      out.code = Code::internal;
-      out.message = "the job's result is malformed (cell counts and bits disagree)";
-    }
-  }
+  out.code = j.code;
+  out.message = malformed ? "the job's result is malformed (cell counts and bits disagree)" : j.message;
+  out.job_id = j.job_id;
+  out.state = j.state;
+  if (j.result) out.workspace = std::move(workspace);
   return out;
 }
 
